@@ -100,7 +100,7 @@ def _pretty(expr, power):
 
 
 def main() -> None:
-    from groundeffect.config import AircraftParameters  # noqa: F401 (import check only)
+    from groundeffect.aircraft import AircraftParameters  # noqa: F401 (import check only)
 
     names = "ABCDEF"
     derived = derive_open_loop()

@@ -26,7 +26,8 @@ from typing import Any, Callable, Mapping, Optional, Protocol, Sequence
 
 import numpy as np
 
-from groundeffect.config import Aircraft, default_config_path, load_aircraft
+from groundeffect.aircraft import Aircraft
+from groundeffect.config import default_config_path, load_aircraft
 from groundeffect.errors import GroundEffectError, InputError, SolverError
 from groundeffect.validation import require_positive
 
@@ -909,7 +910,7 @@ def stage_vlm(inputs: ReportInputs, done: Mapping[str, StageOutput]) -> StageOut
     """Vortex lattice on the configuration's geometry: the Table-A1-style derivative table
     (trimmed to C_L0 at each height), beside the paper's Table A1, and the Fig. 4 sweep of
     C_L, C_m and HS against alpha at several heights."""
-    from groundeffect.derivatives.vlm_table import paper_table, solve_vlm_derivatives, sweep_alpha
+    from groundeffect.derivatives.vlm_table import solve_vlm_derivatives, sweep_alpha
     from groundeffect.report import tables as T
 
     opts = inputs.options
@@ -929,7 +930,7 @@ def stage_vlm(inputs: ReportInputs, done: Mapping[str, StageOutput]) -> StageOut
     sweep = sweep_alpha(aircraft.geometry, alphas=alphas, heights=heights, with_hs=True)
     data = VLMResults(derivatives=result, sweep=sweep, sweep_heights=heights)
 
-    paper = paper_table()
+    paper = load_aircraft(None).derivatives
     tables = [T.derivative_table(table, name="vlm_derivatives",
                                  title=f"Derivatives computed by the vortex lattice ({table.source})")]
     if inputs.config_label.startswith("embedded default"):
@@ -1046,7 +1047,8 @@ def _vlm_figures(data: VLMResults, claims, inputs: ReportInputs) -> tuple:
 
         figs.append(FigureOutput(
             "tableA1_vlm_vs_paper", None, "Derivatives vs height: vortex lattice beside Table "
-            "A1", F.plot_table_comparison(compare_with_paper(data.derivatives)),
+            "A1", F.plot_table_comparison(
+                compare_with_paper(data.derivatives, load_aircraft(None).derivatives)),
             shows="Each derivative of Table A1 against z, the paper's values and the vortex "
                   "lattice's on the default geometry (the paper's panel-method geometry is not "
                   "given; ours is documented in docs/paper_aircraft.md).",

@@ -128,8 +128,8 @@ def test_hs_positive_above_CL_1_3_near_the_ground(paper_aircraft, vlm):
     assert np.all(np.diff(sw.HS[0]) > 0)   # and more so at higher C_L
 
 
-def test_compare_with_paper_layout(vlm):
-    cmp = compare_with_paper(vlm)
+def test_compare_with_paper_layout(vlm, paper):
+    cmp = compare_with_paper(vlm, paper)
     assert cmp["HS"]["z"] == [10.0, 5.0, 2.0, 1.0, 0.5]
     assert cmp["Cm_q"]["paper"] == [-14.4] * 5
     assert cmp["CL_alpha"]["vlm"] == pytest.approx(col(vlm.table, "CL_alpha").tolist())

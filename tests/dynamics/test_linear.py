@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from groundeffect.config import AircraftParameters
+from groundeffect.aircraft import AircraftParameters
 from groundeffect.derivatives.table import DerivativeSet
 from groundeffect.dynamics.linear import (build_linear_model, characteristic_polynomial,
                                           polynomial_roots)

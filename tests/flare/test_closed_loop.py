@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from groundeffect.config import AircraftParameters
+from groundeffect.aircraft import AircraftParameters
 from groundeffect.derivatives.table import DerivativeSet
 from groundeffect.errors import InputError
 from groundeffect.flare.closed_loop import (FlareController, build_closed_loop,

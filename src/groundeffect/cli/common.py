@@ -8,7 +8,8 @@ from typing import Annotated, Any, Optional
 
 import typer
 
-from groundeffect.config import Aircraft, load_aircraft
+from groundeffect.aircraft import Aircraft
+from groundeffect.config import load_aircraft
 from groundeffect.serialize import to_jsonable
 
 ConfigOption = Annotated[

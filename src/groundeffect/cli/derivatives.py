@@ -95,6 +95,7 @@ def _write_vlm_figures(aircraft, result, folder: Path) -> list[str]:
     """Compute the figure inputs and write the four PNGs; return their paths."""
     import matplotlib.pyplot as plt
 
+    from groundeffect.config import load_aircraft
     from groundeffect.derivatives.vlm_table import figure_data
     from groundeffect.files import save_figure
     from groundeffect.report import figures_vlm as F
@@ -102,7 +103,7 @@ def _write_vlm_figures(aircraft, result, folder: Path) -> list[str]:
     if folder.exists() and not folder.is_dir():
         raise InputError(f"--plot {folder} is a file; give a folder")
     folder.mkdir(parents=True, exist_ok=True)
-    d = figure_data(aircraft, result)
+    d = figure_data(aircraft, result, paper=load_aircraft(None).derivatives)
     note = "flaps and elevator fixed at the free-air trim"
     figs = {"fig4_vlm.png": F.plot_fig4(d.fig4, title_note=note),
             "hs_vs_cl_vlm.png": F.plot_hs_vs_cl(d.hs, title_note=note),

@@ -45,7 +45,7 @@ from pathlib import Path
 
 import numpy as np
 
-from groundeffect.config.aircraft import Aircraft, AircraftParameters
+from groundeffect.aircraft import Aircraft, AircraftParameters
 from groundeffect.config.geometry import camber_from_airfoil, check_surfaces_apart
 from groundeffect.errors import ConfigError, GeometryError, InputError
 from groundeffect.geometry.planform import (AircraftGeometry, CamberLine, ControlSurface,
@@ -420,21 +420,17 @@ def tail_volume(geometry: AircraftGeometry) -> float:
                  / (geometry.S_ref * geometry.c_ref))
 
 
-def load_avl_aircraft(path: str | Path, *,
-                      parameters: AircraftParameters | None = None) -> Aircraft:
+def load_avl_aircraft(path: str | Path, *, defaults: AircraftParameters) -> Aircraft:
     """An :class:`Aircraft` from an AVL file: its geometry, and the mass/trim parameters of
-    ``parameters`` or the documented defaults (module docstring). No derivative table."""
+    ``defaults`` (the loader passes the embedded default's, module docstring) with the file's
+    name, c_bar, aspect ratio and tail volume. No derivative table."""
     geometry, info = parse_avl(path)
-    if parameters is None:
-        from groundeffect.config.loader import load_aircraft
-
-        base = load_aircraft(None).parameters
-        try:
-            parameters = dataclasses.replace(
-                base, name=info["title"] or Path(path).stem, c_bar=geometry.c_ref,
-                aspect_ratio=geometry.b_ref ** 2 / geometry.S_ref,
-                tail_volume=max(tail_volume(geometry), 0.0))
-        except InputError as exc:
-            raise ConfigError(f"{path}: {exc}") from None
+    try:
+        parameters = dataclasses.replace(
+            defaults, name=info["title"] or Path(path).stem, c_bar=geometry.c_ref,
+            aspect_ratio=geometry.b_ref ** 2 / geometry.S_ref,
+            tail_volume=max(tail_volume(geometry), 0.0))
+    except InputError as exc:
+        raise ConfigError(f"{path}: {exc}") from None
     return Aircraft(parameters=parameters, derivatives=None, geometry=geometry,
                     source=Path(path), raw={"avl": info})

@@ -42,6 +42,7 @@ from typing import Any
 import numpy as np
 
 from groundeffect.errors import ConfigError, GeometryError, InputError
+from groundeffect.geometry.airfoil import load_section
 from groundeffect.geometry.planform import (SPACINGS, AircraftGeometry, CamberLine,
                                             ControlSurface, LiftingSurface, WingSection)
 
@@ -108,12 +109,6 @@ def camber_from_airfoil(spec: str, *, base_dir: Path | None = None,
         candidate = Path(base_dir) / spec
         if candidate.is_file():
             target = candidate
-    try:
-        from groundeffect.geometry.airfoil import load_section
-    except ModuleNotFoundError:
-        raise InputError(f"airfoil {spec!r} needs the section library "
-                         "(groundeffect.geometry.airfoil), which this build lacks; use "
-                         "airfoil = \"flat\"") from None
     line = load_section(target).camber_line(n)
     if isinstance(line, CamberLine):
         return line

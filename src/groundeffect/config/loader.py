@@ -33,7 +33,6 @@ and the fix (:class:`ConfigError`).
 
 from __future__ import annotations
 
-import importlib
 import math
 from importlib import resources
 from pathlib import Path
@@ -46,7 +45,9 @@ except ModuleNotFoundError:  # pragma: no cover - Python 3.10
 
 import numpy as np
 
-from groundeffect.config.aircraft import Aircraft, AircraftParameters
+from groundeffect.aircraft import Aircraft, AircraftParameters
+from groundeffect.config.avl import load_avl_aircraft
+from groundeffect.config.geometry import parse_geometry
 from groundeffect.conventions import G_STANDARD
 from groundeffect.derivatives.table import DERIVATIVE_NAMES, DerivativeTable
 from groundeffect.errors import ConfigError, InputError
@@ -184,12 +185,7 @@ def _parse_geometry(path, data: dict):
     extra = {k: v for k, v in data.items() if k not in _OWN_TABLES}
     if not extra:
         return None
-    try:
-        geometry = importlib.import_module("groundeffect.config.geometry")
-    except ModuleNotFoundError:
-        raise ConfigError(f"{path}: unknown table(s) {', '.join(sorted(extra))}; known: "
-                          f"{', '.join(sorted(_OWN_TABLES))}") from None
-    return geometry.parse_geometry(extra, path=path)
+    return parse_geometry(extra, path=path)
 
 
 def parse_aircraft(data: dict, *, path: Path | str = "<config>") -> Aircraft:
@@ -207,11 +203,8 @@ def load_aircraft(path: str | Path | None = None) -> Aircraft:
     if p.is_dir():
         raise ConfigError(f"{p}: is a directory; give a configuration file (.toml)")
     if p.suffix.lower() == ".avl":
-        try:
-            avl = importlib.import_module("groundeffect.config.avl")
-        except ModuleNotFoundError:
-            raise ConfigError(f"{p}: AVL files are not supported by this build") from None
-        return avl.load_avl_aircraft(p)
+        # an AVL file has no mass or trim data: the embedded default's parameters fill them
+        return load_avl_aircraft(p, defaults=load_aircraft(None).parameters)
     try:
         text = p.read_bytes().decode("utf-8")
     except FileNotFoundError:

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 from typing import Optional
 
-from groundeffect.config.aircraft import Aircraft
+from groundeffect.aircraft import Aircraft
 from groundeffect.derivatives.table import DerivativeTable
+from groundeffect.derivatives.vlm_table import build_derivative_table, solve_vlm_derivative_set
 from groundeffect.errors import InputError
 
 SOURCES = ("paper", "vlm")
@@ -37,12 +38,6 @@ def derivative_table(aircraft: Aircraft, *, source: Optional[str] = None,
                 return table, sets
             return DerivativeTable.from_sets(sets, method=table.method, source=table.source), None
         return table, None
-    try:
-        from groundeffect.derivatives.vlm_table import (build_derivative_table,
-                                                        solve_vlm_derivative_set)
-    except ModuleNotFoundError:
-        raise InputError("--source vlm needs the vortex-lattice module, which this build "
-                         "lacks") from None
     if aircraft.geometry is None:
         raise InputError("the configuration has no geometry; --source vlm needs [wing] and "
                          "[tail] tables (see docs/configuration.md)")

@@ -328,17 +328,10 @@ def sweep_alpha(geometry: AircraftGeometry, *, alphas: Sequence[float],
     return AlphaSweep(alpha=a, z=zs, CL=CL, CD=CD, Cm=Cm, HS=HS)
 
 
-def paper_table() -> DerivativeTable:
-    """Table A1 of the paper (errata applied), from the embedded configuration."""
-    from groundeffect.config import load_aircraft
-
-    return load_aircraft(None).derivatives
-
-
-def compare_with_paper(result: VLMDerivatives) -> dict[str, Any]:
+def compare_with_paper(result: VLMDerivatives, paper: DerivativeTable) -> dict[str, Any]:
     """Both tables at the paper's heights, by derivative name: {name: {"z": [...],
-    "vlm": [...], "paper": [...]}}; the VLM table is interpolated only if its heights differ."""
-    paper = paper_table()
+    "vlm": [...], "paper": [...]}}; the VLM table is interpolated only if its heights differ.
+    ``paper``: Table A1 (``load_aircraft(None).derivatives``, errata applied)."""
     zs = paper.z[::-1]
     out: dict[str, Any] = {}
     for name in ("CL_alpha", "CL_z", "CD_alpha", "CD_z", "Cm_alpha", "Cm_z", "Cm_alphadot",
@@ -374,13 +367,14 @@ class VLMFigureData:
     comparison: dict
 
 
-def figure_data(aircraft, result: VLMDerivatives, *,
+def figure_data(aircraft, result: VLMDerivatives, *, paper: DerivativeTable,
                 fig4_heights: Sequence[float | None] = (None, 2.0, 1.0, 0.5),
                 fig4_alphas_deg: Sequence[float] = tuple(range(-2, 13)),
                 hs_heights: Sequence[float] = (2.0, 1.0, 0.5),
                 hs_alphas_deg: Sequence[float] = (-2.0, 0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0),
                 ) -> VLMFigureData:
-    """Compute what :mod:`groundeffect.report.figures_vlm` draws."""
+    """Compute what :mod:`groundeffect.report.figures_vlm` draws; ``paper``: Table A1 for the
+    comparison."""
     g = _check_reference(aircraft)
     if result.free_air.control is not None:
         g = with_deflection(g, result.free_air.control, result.free_air.deflection)
@@ -389,4 +383,4 @@ def figure_data(aircraft, result: VLMDerivatives, *,
     loading = {"free air (trimmed)": result.free_air.solution}
     for h in (result.heights[-1],):
         loading[f"z = {h.z:g} (trimmed)"] = h.trim.solution
-    return VLMFigureData(fig4=fig4, hs=hs, loading=loading, comparison=compare_with_paper(result))
+    return VLMFigureData(fig4=fig4, hs=hs, loading=loading, comparison=compare_with_paper(result, paper))

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from groundeffect.config.aircraft import AircraftParameters
+from groundeffect.aircraft import AircraftParameters
 from groundeffect.derivatives.table import DerivativeSet
 from groundeffect.dynamics.equations import STATE_NAMES
 from groundeffect.errors import InputError

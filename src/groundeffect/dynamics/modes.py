@@ -21,7 +21,7 @@ from typing import Callable, Sequence
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from groundeffect.config.aircraft import AircraftParameters
+from groundeffect.aircraft import AircraftParameters
 from groundeffect.derivatives.table import DerivativeSet
 from groundeffect.errors import InputError, SolverError
 

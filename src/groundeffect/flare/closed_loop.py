@@ -38,7 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from groundeffect.config.aircraft import AircraftParameters
+from groundeffect.aircraft import AircraftParameters
 from groundeffect.derivatives.table import DerivativeSet
 from groundeffect.dynamics.linear import LinearSystemAtHeight, build_linear_model
 from groundeffect.errors import InputError

@@ -16,7 +16,7 @@ from typing import Callable
 import numpy as np
 from scipy.optimize import brentq
 
-from groundeffect.config.aircraft import AircraftParameters
+from groundeffect.aircraft import AircraftParameters
 from groundeffect.derivatives.table import DerivativeSet, DerivativeTable
 from groundeffect.dynamics.linear import POLYNOMIAL_VARIANTS, build_linear_model, \
     characteristic_polynomial

@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from groundeffect.config.aircraft import AircraftParameters
+from groundeffect.aircraft import AircraftParameters
 from groundeffect.dynamics.coefficients import TableCoefficientModel
 from groundeffect.dynamics.equations import horizontal_rate, longitudinal_rates
 from groundeffect.errors import InputError

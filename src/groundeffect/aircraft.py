@@ -1,15 +1,72 @@
-"""Aircraft parameters (paper Table A2) and the aircraft bundle used by every stage."""
+"""Aircraft parameters (paper Table A2), the paper's nondimensional units, and the aircraft
+bundle used by every stage.
+
+This module imports no parser and no solver: :mod:`groundeffect.config` builds an
+:class:`Aircraft`, every later stage reads one. The derivative table an aircraft may carry is
+named here for type checkers only, so that :mod:`groundeffect.derivatives` (which takes an
+aircraft) and this module do not import each other.
+"""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING
 
 from groundeffect.conventions import G_STANDARD
-from groundeffect.derivatives.table import DerivativeTable
-from groundeffect.dynamics.units import NondimensionalUnits
+from groundeffect.geometry.planform import AircraftGeometry
 from groundeffect.validation import require_positive
+
+if TYPE_CHECKING:  # annotation only: the table type lives downstream, in derivatives/
+    from groundeffect.derivatives.table import DerivativeTable
+
+
+@dataclass(frozen=True)
+class NondimensionalUnits:
+    """Units of the paper (nomenclature) from W/S [N/m^2], rho [kg/m^3], c_bar [m], g [m/s^2]
+    and CL_0 [-]: v_n, t_n, mu, v_hat_0."""
+
+    wing_loading: float
+    rho: float
+    c_bar: float
+    CL_0: float
+    g: float = G_STANDARD
+
+    def __post_init__(self) -> None:
+        require_positive("wing_loading", self.wing_loading, unit="N/m^2")
+        require_positive("rho", self.rho, unit="kg/m^3")
+        require_positive("c_bar", self.c_bar, unit="m")
+        require_positive("CL_0", self.CL_0)
+        require_positive("g", self.g, unit="m/s^2")
+
+    @property
+    def v_n(self) -> float:
+        """sqrt((W/S)/(rho/2)) [m/s]."""
+        return math.sqrt(self.wing_loading / (0.5 * self.rho))
+
+    @property
+    def t_n(self) -> float:
+        """v_n / g [s]."""
+        return self.v_n / self.g
+
+    @property
+    def mu(self) -> float:
+        """2 W / (rho S g c_bar) [-]."""
+        return 2.0 * self.wing_loading / (self.rho * self.g * self.c_bar)
+
+    @property
+    def v_hat_0(self) -> float:
+        """1 / sqrt(CL_0) [-] (level-flight trim, Eq. A2)."""
+        return 1.0 / math.sqrt(self.CL_0)
+
+    def time_to_tau(self, t: float) -> float:
+        """tau = t / t_n for a time t [s]."""
+        return t / self.t_n
+
+    def tau_to_time(self, tau: float) -> float:
+        """t = tau t_n [s]."""
+        return tau * self.t_n
 
 
 @dataclass(frozen=True)
@@ -100,7 +157,7 @@ class Aircraft:
 
     parameters: AircraftParameters
     derivatives: DerivativeTable | None
-    geometry: Any = None
+    geometry: AircraftGeometry | None = None
     source: Path | None = None
     raw: dict = field(default_factory=dict, repr=False, compare=False)
 
