@@ -13,10 +13,11 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from groundeffect.errors import InputError, SolverError  # noqa: E402
-from groundeffect.pipeline import (  # noqa: E402
-    Claim, FigureOutput, ReportOptions, Stage, StageOutput, make_inputs, run_pipeline,
-    stage_derivatives,
-)
+from groundeffect.pipeline import STAGES, Stage, make_inputs, run_pipeline  # noqa: E402
+from groundeffect.pipeline.derivatives import stage_derivatives  # noqa: E402
+from groundeffect.pipeline.records import ReportOptions, StageOutput  # noqa: E402
+from groundeffect.report import claims as C  # noqa: E402
+from groundeffect.report.figure_output import FigureOutput  # noqa: E402
 from groundeffect.report.html import write_report  # noqa: E402
 from groundeffect.report.tables import Table  # noqa: E402
 
@@ -31,7 +32,7 @@ def _figure_stage(name="plot", order=None):
                            figures=(FigureOutput(f"fig_{name}", None, name, fig,
                                                  shows="a line", checks="none"),),
                            tables=(Table(f"t_{name}", name, ("a", "b"), ((1, 2.5),)),),
-                           claims=(Claim(name, "x", "s", "p", "c", True),))
+                           claims=(C.judge("x113_hs", HS=-0.02),))
     return Stage(name, name, run)
 
 
@@ -75,22 +76,33 @@ def test_stages_run_in_order_and_see_earlier_outputs(inputs):
     plt.close("all")
 
 
-def test_stage_with_missing_module_is_skipped_with_reason(inputs):
-    stages = [Stage("ghost", "ghost", lambda i, d: 1 / 0, needs=("groundeffect.no_such_mod",)),
-              _figure_stage("a")]
+def test_skipped_stage_is_recorded_and_its_claims_listed_not_judged(inputs):
+    stages = [Stage("derivatives", "never", lambda i, d: 1 / 0,
+                    skip_reason=lambda i: "not this time"), _figure_stage("a")]
     result = run_pipeline(inputs, stages=stages)
-    ghost = result.records[0]
-    assert ghost.status == "skipped" and "groundeffect.no_such_mod" in ghost.summary
+    skipped = result.records[0]
+    assert skipped.status == "skipped" and skipped.summary == "not this time"
     assert result.stages_ran() == ["a"]
+    claims = {c.key: c for c in result.claims}
+    assert list(claims) == [s.key for s in C.INVENTORY]      # the whole inventory, in order
+    assert claims["x113_hs"].holds is True                     # judged by stage "a"
+    assert claims["hs_row"].holds is None
+    assert claims["hs_row"].note == "stage derivatives did not run: not this time"
+    assert claims["ram_effect"].note == "stage sections is not part of this run"
+    assert result.claim_counts == {"held": 1, "not_held": 0,
+                                   "not_judged": len(C.INVENTORY) - 1}
     plt.close("all")
 
 
-def test_geometry_stage_skipped_on_default(inputs):
-    from groundeffect.pipeline import STAGES
+def test_vlm_stage_runs_on_the_default_geometry_and_skips_without_one(inputs):
+    import dataclasses
 
-    for stage in STAGES:
-        if stage.name == "vlm" and inputs.aircraft.geometry is None:
-            assert "geometry" in stage.skip_reason(inputs)
+    vlm = next(s for s in STAGES if s.name == "vlm")
+    assert inputs.aircraft.geometry is not None          # the default carries geometry
+    assert vlm.skip_reason(inputs) is None
+    bare = dataclasses.replace(inputs, aircraft=dataclasses.replace(inputs.aircraft,
+                                                                    geometry=None))
+    assert vlm.skip_reason(bare) == "the configuration has no geometry ([wing], [tail])"
 
 
 def test_failing_stage_stops_run_with_stage_named_and_same_error_kind(inputs):
@@ -113,14 +125,23 @@ def test_derivative_stage_against_eq4_by_hand(inputs):
     assert claims["x113_hs"].computed == "HS = -0.0213" and claims["x113_hs"].holds
 
 
-def test_hs_row_claim_not_made_for_another_table(tmp_path):
+def test_paper_aircraft_claims_not_judged_for_another_table(tmp_path):
     from groundeffect.config import default_config_path
 
     text = default_config_path().read_text().replace("CL_z        = [0.001", "CL_z        = [0.101")
     p = tmp_path / "other.toml"
     p.write_text(text)
-    out = stage_derivatives(make_inputs(p), {})
-    assert "hs_row" not in {c.key for c in out.claims}
+    inp = make_inputs(p)
+    assert not inp.paper_aircraft
+    claims = {c.key: c for c in stage_derivatives(inp, {}).claims}
+    assert claims["hs_row"].holds is None and "paper's aircraft" in claims["hs_row"].note
+    # the algebra and the paper's own numbers are judged on any table
+    assert claims["eq7_constant_margin_hs_zero"].holds is True
+    assert claims["x113_hs"].holds is True
+    # a copy of the default file is still the paper's aircraft
+    same = tmp_path / "same.toml"
+    same.write_text(default_config_path().read_text() + "\n# a comment\n")
+    assert make_inputs(same).paper_aircraft
 
 
 def test_report_written_whole_and_replaces_earlier_report(inputs, tmp_path):
@@ -176,8 +197,7 @@ def test_options_validated():
 
 
 def test_linear_stage_table_B1_roots_are_the_state_matrix_eigenvalues(inputs):
-    pytest.importorskip("groundeffect.dynamics.linear")
-    from groundeffect.pipeline import stage_linear
+    from groundeffect.pipeline.dynamics import stage_linear
 
     der = stage_derivatives(inputs, {})
     out = stage_linear(inputs, {"derivatives": der})
@@ -191,7 +211,7 @@ def test_linear_stage_table_B1_roots_are_the_state_matrix_eigenvalues(inputs):
 
 def test_heights_outside_a_users_table_are_left_out(paper_aircraft):
     from groundeffect.derivatives.table import DerivativeTable
-    from groundeffect.pipeline import heights_in_table
+    from groundeffect.pipeline.records import heights_in_table
 
     t = paper_aircraft.derivatives
     small = DerivativeTable(z=t.z[:3], columns={k: v[:3] for k, v in t.columns.items()})
@@ -201,10 +221,9 @@ def test_heights_outside_a_users_table_are_left_out(paper_aircraft):
 
 
 def test_flare_stage_ideal_touchdown_is_the_analytic_exponential(inputs):
-    pytest.importorskip("groundeffect.simulation.flare")
     import math
 
-    from groundeffect.pipeline import stage_flare
+    from groundeffect.pipeline.flare import stage_flare
 
     out = stage_flare(inputs, {"derivatives": stage_derivatives(inputs, {})})
     rows = out.tables[0].records()
@@ -217,15 +236,16 @@ def test_flare_stage_ideal_touchdown_is_the_analytic_exponential(inputs):
         assert r["status"] == "touchdown"
     assert [r["ground_effect"] for r in rows] == [False, True, True, True]
     assert {c.key for c in out.claims} == {"flare_free_near_ideal", "flare_ground_early_hard",
-                                           "flare_gain_no_fix"}
+                                           "flare_gain_no_fix", "flare_gain_oscillation"}
 
 
 def test_near_ideal_criterion_on_made_up_results():
     from types import SimpleNamespace as NS
 
-    from groundeffect.pipeline import _near_ideal
+    from groundeffect.pipeline.flare import near_ideal as _near_ideal
 
     ideal = NS(touchdown=NS(time=10.0, sink_rate=0.6))
+
     def res(t, vs, ok=True):
         return NS(touched_down=ok, touchdown=NS(time=t, sink_rate=vs), ideal=ideal)
     assert _near_ideal(res(9.1, 1.09)) is True
@@ -236,8 +256,7 @@ def test_near_ideal_criterion_on_made_up_results():
 
 @pytest.fixture(scope="module")
 def loci_output(inputs):
-    pytest.importorskip("groundeffect.flare.root_locus")
-    from groundeffect.pipeline import stage_root_loci
+    from groundeffect.pipeline.root_loci import stage_root_loci
 
     return stage_root_loci(inputs, {"derivatives": stage_derivatives(inputs, {})})
 
@@ -282,12 +301,11 @@ def test_table_B2_is_the_closed_loop_characteristic_polynomial(inputs, loci_outp
 
 
 def test_sections_stage_rows_match_a_direct_panel_solve(inputs):
-    pytest.importorskip("groundeffect.aero2d.sweeps")
     import dataclasses
 
     from groundeffect.aero2d.section import solve_section
     from groundeffect.geometry.airfoil import load_section
-    from groundeffect.pipeline import stage_sections
+    from groundeffect.pipeline.sections import stage_sections
 
     small = dataclasses.replace(inputs, options=ReportOptions(
         section_alpha_deg=(-4.0, 8.0, 6.0), section_heights=(0.1,), streamline_heights=(0.5,)))
@@ -309,7 +327,7 @@ def test_sections_stage_rows_match_a_direct_panel_solve(inputs):
 
 
 def test_hs_crossing_interpolates_the_sign_change():
-    from groundeffect.pipeline import _hs_crossing
+    from groundeffect.report.claims import hs_crossing as _hs_crossing
 
     CL = np.array([1.6, 0.4, 1.0])          # unsorted on purpose
     HS = np.array([0.3, -0.3, 0.0 - 1e-3])
@@ -320,10 +338,9 @@ def test_hs_crossing_interpolates_the_sign_change():
 
 
 def test_vlm_stage_on_an_avl_file_with_chosen_heights():
-    pytest.importorskip("groundeffect.derivatives.vlm_table")
     from pathlib import Path
 
-    from groundeffect.pipeline import stage_vlm
+    from groundeffect.pipeline.vlm import stage_vlm
 
     avl = Path(__file__).resolve().parents[1] / "examples" / "paper_aircraft.avl"
     inp = make_inputs(avl, ReportOptions(vlm_heights=(2.0, 1.0), vlm_sweep_heights=(1.0, 0.5),
@@ -332,19 +349,9 @@ def test_vlm_stage_on_an_avl_file_with_chosen_heights():
     assert out.data.table.z.tolist() == [1.0, 2.0]
     assert out.data.sweep_heights == (None, 1.0)      # 0.5 is below the table: left out
     assert "table_A1_comparison" not in [t.name for t in out.tables]  # not the default
-    if out.figures:  # AVL surface names ("Wing") reach the spanwise-loading plot
-        assert any(f.key == "vlm_spanwise_loading" for f in out.figures)
+    # AVL surface names ("Wing") reach the spanwise-loading plot
+    assert any(f.key == "vlm_spanwise_loading" for f in out.figures)
+    claims = {c.key: c for c in out.claims}
+    assert claims["vlm_trends"].holds is None              # about the paper's aircraft
+    assert claims["tail_downwash_drop"].holds is not None  # about any geometry
     plt.close("all")
-
-
-def test_optional_module_absent_is_none_but_a_broken_one_raises(tmp_path, monkeypatch):
-    import sys
-
-    from groundeffect.pipeline import _optional
-
-    assert _optional("groundeffect.report.no_such_figures") is None
-    (tmp_path / "ge_broken_fig.py").write_text("import ge_missing_dependency\n")
-    monkeypatch.syspath_prepend(str(tmp_path))
-    with pytest.raises(ModuleNotFoundError, match="ge_missing_dependency"):
-        _optional("ge_broken_fig")
-    sys.modules.pop("ge_broken_fig", None)

@@ -66,6 +66,25 @@ def test_claims_table_states_this_runs_numbers(default_report):
         assert f"<td class=\"t\">{html.escape(c['computed'], quote=True)}</td>" in page
 
 
+def test_every_claim_of_the_inventory_is_judged_on_the_default_and_counted(default_report):
+    from groundeffect.report.claims import INVENTORY
+
+    folder, summary, _ = default_report
+    claims = summary["claims"]
+    assert [c["key"] for c in claims] == [s.key for s in INVENTORY]
+    assert all(c["verdict"] != "not judged" for c in claims), \
+        [c["key"] for c in claims if c["verdict"] == "not judged"]
+    counts = {"held": sum(c["holds"] is True for c in claims),
+              "not_held": sum(c["holds"] is False for c in claims), "not_judged": 0}
+    assert summary["claims_counts"] == counts
+    run = json.loads((folder / "run.json").read_text())
+    assert run["claims_counts"] == counts and [c["key"] for c in run["claims"]] == \
+        [c["key"] for c in claims]
+    page = (folder / "report.html").read_text()
+    assert (f'data-held="{counts["held"]}" data-not-held="{counts["not_held"]}" '
+            'data-not-judged="0"') in page
+
+
 def _table(folder, name):
     return json.loads((folder / f"{name}.json").read_text())["rows"]
 
@@ -76,8 +95,7 @@ def test_table_A1_comparison_carries_the_papers_printed_numbers(default_report):
     from groundeffect.config import default_config_path
 
     folder, summary, _ = default_report
-    if "table_A1_comparison" not in summary["tables"]:
-        pytest.skip("the vortex-lattice stage is not in this build")
+    assert "table_A1_comparison" in summary["tables"]
     printed = tomllib.loads(default_config_path().read_text())["derivatives"]
     rows = _table(folder, "table_A1_comparison")
     for r in rows:

@@ -92,26 +92,26 @@ def derivatives_command(
 
 
 def _write_vlm_figures(aircraft, result, folder: Path) -> list[str]:
-    """Compute the figure inputs and write the four PNGs; return their paths."""
+    """Compute the figure inputs and write the four PNGs (the report's vortex-lattice figures,
+    drawn by the same function); return their paths."""
     import matplotlib.pyplot as plt
 
     from groundeffect.config import load_aircraft
     from groundeffect.derivatives.vlm_table import figure_data
     from groundeffect.files import save_figure
-    from groundeffect.report import figures_vlm as F
+    from groundeffect.report.figures_vlm import vlm_figures
 
     if folder.exists() and not folder.is_dir():
         raise InputError(f"--plot {folder} is a file; give a folder")
     folder.mkdir(parents=True, exist_ok=True)
     d = figure_data(aircraft, result, paper=load_aircraft(None).derivatives)
-    note = "flaps and elevator fixed at the free-air trim"
-    figs = {"fig4_vlm.png": F.plot_fig4(d.fig4, title_note=note),
-            "hs_vs_cl_vlm.png": F.plot_hs_vs_cl(d.hs, title_note=note),
-            "spanwise_loading_vlm.png": F.plot_spanwise_loading(d.loading),
-            "table_A1_vs_vlm.png": F.plot_table_comparison(
-                d.comparison, CL_0=aircraft.parameters.CL_0)}
+    names = {"fig04_vlm_lift_moment": "fig4_vlm.png", "fig04b_vlm_hs_vs_cl": "hs_vs_cl_vlm.png",
+             "vlm_spanwise_loading": "spanwise_loading_vlm.png",
+             "tableA1_vlm_vs_paper": "table_A1_vs_vlm.png"}
     out = []
-    for name, fig in figs.items():
-        out.append(str(save_figure(fig, folder / name, dpi=110)))
-        plt.close(fig)
+    for f in vlm_figures(d, wing=aircraft.geometry.wing.name, CL_0=aircraft.parameters.CL_0):
+        try:
+            out.append(str(save_figure(f.figure, folder / names[f.key], dpi=110)))
+        finally:
+            plt.close(f.figure)
     return out

@@ -54,10 +54,8 @@ def _summary(console, result, out: Path) -> None:
     for r in result.records:
         t.add_row(r.name, r.status, f"{r.seconds:.1f}", r.summary)
     console.print(t)
-    claims = result.claims
-    n_ok = sum(c.holds is True for c in claims)
-    n_no = sum(c.holds is False for c in claims)
-    console.print(f"claims: {n_ok} hold, {n_no} do not, {len(claims) - n_ok - n_no} not "
+    n = result.claim_counts
+    console.print(f"claims: {n['held']} hold, {n['not_held']} do not, {n['not_judged']} not "
                   f"judged; {len(result.figures)} figures, {len(result.tables)} tables; "
                   f"wall time {result.wall_s:.1f} s")
     console.print(f"report: {out / 'report.html'}")
@@ -83,11 +81,10 @@ def report_command(
     os.environ.setdefault("MPLBACKEND", "Agg")
     from rich.console import Console
 
-    from groundeffect.pipeline import make_inputs, run_pipeline
-    from groundeffect.report.html import write_report
-
     from groundeffect.cli.derivatives import parse_heights
-    from groundeffect.pipeline import ReportOptions
+    from groundeffect.pipeline import make_inputs, run_pipeline
+    from groundeffect.pipeline.records import ReportOptions
+    from groundeffect.report.html import write_report
 
     options = ReportOptions(vlm_heights=None if heights is None
                             else tuple(parse_heights(heights)))
@@ -110,7 +107,10 @@ def report_command(
                    "stages": [{"name": r.name, "status": r.status, "seconds": r.seconds,
                                "summary": r.summary} for r in result.records],
                    "claims": [{"key": c.key, "source": c.source, "holds": c.holds,
-                               "paper": c.paper, "computed": c.computed} for c in result.claims],
+                               "verdict": c.verdict, "paper": c.paper,
+                               "criterion": c.criterion, "computed": c.computed,
+                               "note": c.note} for c in result.claims],
+                   "claims_counts": result.claim_counts,
                    "figures": [f.key for f in result.figures],
                    "tables": [t.name for t in result.tables]})
         return

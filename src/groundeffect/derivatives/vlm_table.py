@@ -355,32 +355,33 @@ def neutral_point(geometry: AircraftGeometry, *, CL_0: float, height: float | No
     return float(h_cg - (sp.Cm - sm.Cm) / (sp.CL - sm.CL))
 
 
+#: Heights z of the Fig. 4 sweep (None: free air) and its angles of attack [deg].
+FIG4_HEIGHTS: tuple[float | None, ...] = (None, 2.0, 1.0, 0.5)
+FIG4_ALPHAS_DEG: tuple[float, ...] = tuple(float(a) for a in range(-4, 13, 2))
+
+
 @dataclass(frozen=True)
 class VLMFigureData:
-    """Inputs of the vortex-lattice figures: the Fig. 4 sweep (elevator at its free-air trim),
-    the HS sweep, trimmed solutions for the spanwise loading (by label) and the comparison
-    with Table A1."""
+    """Inputs of the vortex-lattice figures: the Fig. 4 sweep of C_L, C_m and HS with the
+    elevator at its free-air trim, trimmed solutions for the spanwise loading (by label) and
+    the comparison with Table A1 (None without the paper's table)."""
 
-    fig4: AlphaSweep
-    hs: AlphaSweep
+    sweep: AlphaSweep
     loading: dict
-    comparison: dict
+    comparison: dict[str, Any] | None
 
 
-def figure_data(aircraft, result: VLMDerivatives, *, paper: DerivativeTable,
-                fig4_heights: Sequence[float | None] = (None, 2.0, 1.0, 0.5),
-                fig4_alphas_deg: Sequence[float] = tuple(range(-2, 13)),
-                hs_heights: Sequence[float] = (2.0, 1.0, 0.5),
-                hs_alphas_deg: Sequence[float] = (-2.0, 0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0),
-                ) -> VLMFigureData:
-    """Compute what :mod:`groundeffect.report.figures_vlm` draws; ``paper``: Table A1 for the
-    comparison."""
+def figure_data(aircraft, result: VLMDerivatives, *, paper: DerivativeTable | None,
+                heights: Sequence[float | None] = FIG4_HEIGHTS,
+                alphas_deg: Sequence[float] = FIG4_ALPHAS_DEG) -> VLMFigureData:
+    """Compute what :func:`groundeffect.report.figures_vlm.vlm_figures` draws, for
+    ``derivatives --plot`` and the report alike; ``paper``: Table A1 for the comparison."""
     g = _check_reference(aircraft)
     if result.free_air.control is not None:
         g = with_deflection(g, result.free_air.control, result.free_air.deflection)
-    fig4 = sweep_alpha(g, alphas=np.radians(fig4_alphas_deg), heights=fig4_heights)
-    hs = sweep_alpha(g, alphas=np.radians(hs_alphas_deg), heights=hs_heights, with_hs=True)
-    loading = {"free air (trimmed)": result.free_air.solution}
-    for h in (result.heights[-1],):
-        loading[f"z = {h.z:g} (trimmed)"] = h.trim.solution
-    return VLMFigureData(fig4=fig4, hs=hs, loading=loading, comparison=compare_with_paper(result, paper))
+    sweep = sweep_alpha(g, alphas=np.radians(alphas_deg), heights=heights, with_hs=True)
+    lowest = result.heights[-1]
+    loading = {"free air, trimmed": result.free_air.solution,
+               f"z = {lowest.z:g}, trimmed": lowest.trim.solution}
+    return VLMFigureData(sweep=sweep, loading=loading,
+                         comparison=None if paper is None else compare_with_paper(result, paper))

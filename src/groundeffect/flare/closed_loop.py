@@ -40,7 +40,8 @@ import numpy as np
 
 from groundeffect.aircraft import AircraftParameters
 from groundeffect.derivatives.table import DerivativeSet
-from groundeffect.dynamics.linear import LinearSystemAtHeight, build_linear_model
+from groundeffect.dynamics.linear import (POLYNOMIAL_VARIANTS, LinearSystemAtHeight,
+                                          build_linear_model)
 from groundeffect.errors import InputError
 from groundeffect.validation import require_finite
 
@@ -152,8 +153,18 @@ def build_closed_loop(derivatives: DerivativeSet, parameters: AircraftParameters
 
 
 def closed_loop_polynomial(derivatives: DerivativeSet, parameters: AircraftParameters,
-                           controller: FlareController) -> np.ndarray:
-    """[A_R, B_R, C_R, D_R, E_R] of Eq. B4 (module docstring), highest power first, per tau."""
+                           controller: FlareController, *,
+                           variant: str = "equations") -> np.ndarray:
+    """[A_R, B_R, C_R, D_R, E_R] of Eq. B4 (module docstring), highest power first, per tau.
+
+    ``variant="paper-table"`` carries the printed Table B1's reading into the closed loop: its
+    C_malphadot in place of C_mq in the product with C_Lalpha (the one such product that
+    survives the autothrottle, in C_R); the other differences of the print hold C_D terms,
+    which drop out with the speed equation.
+    """
+    if variant not in POLYNOMIAL_VARIANTS:
+        raise InputError(f"polynomial variant {variant!r} is unknown; use one of "
+                         f"{', '.join(POLYNOMIAL_VARIANTS)}")
     d = derivatives
     require_finite("C_L0", d.CL_0)
     if d.CL_0 <= 0:
@@ -165,7 +176,8 @@ def closed_loop_polynomial(derivatives: DerivativeSet, parameters: AircraftParam
     rates = d.Cm_alphadot + d.Cm_q
     A_R = 1.0
     B_R = v0 * (d.CL_alpha - rates * l2)
-    C_R = v0 ** 2 * (-d.CL_alpha * d.Cm_q * l2 - mu * (d.CL_z + d.Cm_alpha * l2))
+    Cm_prod = d.Cm_alphadot if variant == "paper-table" else d.Cm_q
+    C_R = v0 ** 2 * (-d.CL_alpha * Cm_prod * l2 - mu * (d.CL_z + d.Cm_alpha * l2))
     D_R = v0 ** 3 * mu * l2 * (d.CL_z * rates + K * tv * v0 * d.CL_alpha)
     E_R = v0 ** 4 * mu * l2 * (K * d.CL_alpha + mu * (d.CL_z * d.Cm_alpha - d.CL_alpha * d.Cm_z))
     return np.array([A_R, B_R, C_R, D_R, E_R], dtype=float)

@@ -23,7 +23,8 @@ from groundeffect.dynamics.linear import POLYNOMIAL_VARIANTS, build_linear_model
 from groundeffect.dynamics.modes import (MODE_NAMES, continue_roots, identify_modes,
                                          modes_from_roots, reference_labels, track_roots)
 from groundeffect.errors import InputError, SolverError
-from groundeffect.flare.closed_loop import FlareController, build_closed_loop
+from groundeffect.flare.closed_loop import (FlareController, build_closed_loop,
+                                           closed_loop_polynomial)
 from groundeffect.validation import require_finite
 
 #: Mode names of the closed loop (the speed mode is removed by the autothrottle).
@@ -313,3 +314,28 @@ def closed_loop_modes(derivatives: DerivativeSet, parameters: AircraftParameters
                               start=start)
         roots = path[-1]
     return modes_from_roots(roots, labels, parameters.t_n)
+
+
+def first_aperiodic_gain(derivatives: DerivativeSet, parameters: AircraftParameters, *,
+                         T_v: float = 2.0, V_R_max: float = 0.08, variant: str = "equations",
+                         n: int = 161) -> float | None:
+    """The smallest gain V_R in (0, V_R_max] [rad/s^2/m] past which the closed loop (Eq. B4,
+    ``variant`` of :func:`~groundeffect.flare.closed_loop.closed_loop_polynomial`) has fewer
+    complex roots than just below it, i.e. where a complex pair splits into two real roots;
+    bisected on the count to 1e-9 of V_R_max. None if no pair splits."""
+    def n_complex(V_R: float) -> int:
+        c = closed_loop_polynomial(derivatives, parameters, FlareController(V_R, T_v),
+                                   variant=variant)
+        r = np.roots(c)
+        return int(np.sum(np.abs(r.imag) > 1e-9 * max(1.0, float(np.abs(r).max()))))
+
+    grid = np.linspace(0.0, V_R_max, n)
+    counts = [n_complex(v) for v in grid]
+    for k in range(1, n):
+        if counts[k] < counts[k - 1]:
+            lo, hi = grid[k - 1], grid[k]
+            while hi - lo > 1e-9 * V_R_max:
+                mid = 0.5 * (lo + hi)
+                lo, hi = (mid, hi) if n_complex(mid) >= counts[k - 1] else (lo, mid)
+            return float(hi)
+    return None

@@ -10,6 +10,9 @@ from typing import Sequence
 
 import numpy as np
 
+from groundeffect.report.claims import Claim, verdicts
+from groundeffect.report.figure_output import FigureOutput
+
 _COLORS = ("black", "tab:blue", "tab:green", "tab:orange", "tab:red", "tab:purple", "tab:brown")
 
 
@@ -140,3 +143,30 @@ def plot_cp_comparison(ground_solution, free_solution, *, index: int = 0,
                           "ground vs free air\n(ram effect: higher pressure on the lower side)",
                  fontsize=11)
     return fig
+
+
+def report_figures(*, curves: Sequence, fields: Sequence, streamline_alpha_deg: float,
+                   claims: Sequence[Claim]) -> tuple[FigureOutput, ...]:
+    """Figs. 2 and 3 of the report with their captions (free air first in both inputs)."""
+    name = curves[0].name
+    heights = ", ".join(f"{f.height_over_chord:g}" for f in fields[1:])
+    return (
+        FigureOutput(
+            "fig02_streamlines", 2, "Streamlines around an airfoil at several heights above "
+            "the ground", plot_streamlines(list(fields)),
+            shows=f"Streamlines (equal flux between lines) around the {name} at alpha = "
+                  f"{streamline_alpha_deg:g} deg in free air and at h/c = {heights}, the "
+                  "ground as a mirror plane (image flow in grey).",
+            checks="Fig. 2: near the ground the streamlines below the section spread (slower "
+                   "flow, higher pressure: the ram effect) and those above straighten (less "
+                   "effective camber). A qualitative picture; the numbers are in Fig. 3."),
+        FigureOutput(
+            "fig03_section_lift_moment", 3, f"{name}: lift and pitching moment vs angle of "
+            "attack and height", plot_lift_moment_curves(list(curves)),
+            shows=f"C_L and C_m about the quarter chord of the {name} against alpha in free "
+                  "air and at h/c = " + ", ".join(f"{c.height_over_chord:g}"
+                                                  for c in curves[1:]) + ".",
+            checks="Fig. 3: " + verdicts(claims, ("ram_effect", "clarky_CLz_negative",
+                                                  "clarky_unstable_above_CL_0p5",
+                                                  "hs_cg_invariant_section"))),
+    )

@@ -12,6 +12,8 @@ import numpy as np
 
 from groundeffect.conventions import rad2deg
 from groundeffect.files import save_figure
+from groundeffect.report.claims import Claim, verdicts
+from groundeffect.report.figure_output import FigureOutput
 
 _COLORS = ("tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown")
 
@@ -125,3 +127,30 @@ def save_png_svg(fig, stem: str | Path) -> list[Path]:
     stem = Path(stem)
     return [save_figure(fig, stem.with_suffix(".png"), dpi=150),
             save_figure(fig, stem.with_suffix(".svg"))]
+
+
+def report_figures(*, free, ground, gains, V_R: float, T_v: float, claims: Sequence[Claim]
+                   ) -> tuple[FigureOutput, ...]:
+    """Figs. 8-10 of the report with their captions: ``free`` and ``ground`` at the nominal
+    gain ``V_R``, ``gains`` the (V_R, result) pairs of Fig. 10."""
+    law = f"V_R = {V_R:g} rad/s^2/m, T_v = {T_v:g} s"
+    return (
+        FigureOutput("fig08_flare_no_ground_effect", 8, "Flare maneuver without ground effect",
+                     plot_fig8(free),
+                     shows=f"The ideal exponential flare (dashed) and the controlled path "
+                           f"({law}) without ground effect: height vs distance, vertical speed "
+                           "and pitch attitude vs time, touchdown at H = 3 m marked.",
+                     checks="Fig. 8: " + verdicts(claims, ("flare_free_near_ideal",))),
+        FigureOutput("fig09_flare_ground_effect", 9, "Flare maneuver with ground effect",
+                     plot_fig9(ground),
+                     shows=f"The same flare and controller ({law}) with the height-dependent "
+                           "coefficients of the derivative table.",
+                     checks="Fig. 9: " + verdicts(claims, ("flare_ground_early_hard",))),
+        FigureOutput("fig10_flare_gains", 10,
+                     "Flare maneuver with ground effect at various control gains",
+                     plot_fig10([r for _, r in gains]),
+                     shows="The flare with ground effect at V_R = "
+                           f"{', '.join(f'{v:g}' for v, _ in gains)} rad/s^2/m (T_v = {T_v:g} s).",
+                     checks="Fig. 10: " + verdicts(claims, ("flare_gain_no_fix",
+                                                            "flare_gain_oscillation"))),
+    )

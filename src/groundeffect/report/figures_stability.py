@@ -10,10 +10,13 @@ panel zooms on the slow roots near the origin.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Sequence
 
 import numpy as np
 
 from groundeffect.files import save_figure
+from groundeffect.report.claims import Claim, verdicts
+from groundeffect.report.figure_output import FigureOutput
 
 MODE_STYLE = {
     "alpha": {"color": "#1f77b4", "label": "alpha (short period)"},
@@ -154,3 +157,37 @@ def save_png_svg(fig, out_dir: str | Path, stem: str) -> list[Path]:
 
     plt.close(fig)
     return paths
+
+
+#: The claims each root-locus figure checks, by the paper's figure number.
+FIGURE_CLAIMS = {
+    5: ("P_unstable_below_z", "alpha_height_slight", "aperiodic_stable"),
+    6: ("z10_P_frequency_up", "z10_P_damping_slight", "z10_P_unstable_high_gain",
+        "z10_alpha_damping_up", "z10_aperiodic_gain"),
+    7: ("z1_P_stabilised", "z1_P_damped_low_frequency", "z1_alpha_destabilised"),
+}
+
+
+def report_figures(*, height, gain, z_P, V_R_max: float, claims: Sequence[Claim]
+                   ) -> tuple[FigureOutput, ...]:
+    """Figs. 5 (``height`` locus) and 6, 7 (the ``gain`` loci at z = 10 and 1; other heights
+    get unnumbered figures) with their captions."""
+    figs = [FigureOutput(
+        "fig05_rootlocus_height", 5, "Root-locus branches vs height",
+        plot_root_locus_height(height),
+        shows="Roots of the open-loop characteristic equation (Eq. B1) per second as the height "
+              f"z = H/c_bar falls from {height.parameter[0]:g} to {height.parameter[-1]:g}, "
+              "branches tracked by continuity and labelled alpha, P and aperiodic; the "
+              "imaginary axis is the stability boundary"
+              + (f"; the P branch crosses it at z = {z_P:.2f}." if z_P is not None else "."),
+        checks=verdicts(claims, FIGURE_CLAIMS[5]))]
+    for g in gain:
+        number = {10.0: 6, 1.0: 7}.get(round(float(g.z), 6))
+        figs.append(FigureOutput(
+            f"fig{number:02d}_rootlocus_gain_z{g.z:g}" if number else f"rootlocus_gain_z{g.z:g}",
+            number, f"Root loci with flare controller at z = {g.z:g}", plot_root_locus_gain(g),
+            shows="Closed-loop roots (Eq. B4: ideal autothrottle and the two-term controller) "
+                  f"per second as the gain V_R rises from 0 to {V_R_max:g} rad/s^2/m at "
+                  f"T_v = {g.T_v:g} s and z = {g.z:g}; thresholds root-found.",
+            checks=verdicts(claims, FIGURE_CLAIMS.get(number, ()))))
+    return tuple(figs)

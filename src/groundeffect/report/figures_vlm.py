@@ -10,9 +10,12 @@
 from __future__ import annotations
 
 import math
-from typing import Mapping
+from typing import Mapping, Sequence
 
 import numpy as np
+
+from groundeffect.report.claims import Claim, verdicts
+from groundeffect.report.figure_output import FigureOutput
 
 _NAMES_TEX = {
     "CL_alpha": r"$C_{L\alpha}$ [1/rad]", "CL_z": r"$C_{Lz}$", "CD_alpha": r"$C_{D\alpha}$ [1/rad]",
@@ -126,3 +129,47 @@ def plot_table_comparison(comparison: Mapping[str, Mapping[str, list]], *, CL_0:
                  f"{' - ' + title_note if title_note else ''}")
     fig.tight_layout()
     return fig
+
+
+#: Controls of the Fig. 4 sweep, for titles and captions.
+FIG4_CONTROLS = "flaps and elevator fixed at the free-air trim"
+
+
+def vlm_figures(data, *, wing: str, CL_0: float, claims: Sequence[Claim] = ()
+                ) -> tuple[FigureOutput, ...]:
+    """The vortex-lattice figures of ``derivatives --plot`` and of the report, with captions,
+    from :func:`groundeffect.derivatives.vlm_table.figure_data` (``data``); ``wing`` names the
+    surface of the spanwise loading, ``CL_0`` the trimmed lift of the comparison."""
+    zs = [f"{z:g}" for z in data.sweep.z if np.isfinite(z)]
+    heights = "in free air" + (f" and at z = {', '.join(zs)}" if zs else "")
+    free_label, low_label = list(data.loading)[:2]
+    figs = [
+        FigureOutput("fig04_vlm_lift_moment", 4, "Lift and pitching moment vs angle of attack "
+                     "and height (vortex lattice)", plot_fig4(data.sweep, title_note=FIG4_CONTROLS),
+                     shows=f"C_L and C_m about the c.g. of the configuration's geometry against "
+                           f"alpha {heights}, {FIG4_CONTROLS}.",
+                     checks="Fig. 4: the lift and moment curves shift as the ground nears; "
+                            + verdicts(claims, ("vlm_hs_positive_near_ground",))),
+        FigureOutput("fig04b_vlm_hs_vs_cl", 4, "Static height stability vs lift coefficient "
+                     "(vortex lattice)", plot_hs_vs_cl(data.sweep, title_note=FIG4_CONTROLS),
+                     shows="HS (Eq. 4, local central differences of the lattice solution) "
+                           "against C_L at each sweep height; HS > 0 is unstable in height.",
+                     checks=verdicts(claims, ("hs_crossing_CL_1p3",))),
+        FigureOutput("vlm_spanwise_loading", None, "Spanwise loading in and out of ground "
+                     "effect", plot_spanwise_loading(data.loading, surface=wing),
+                     shows=f"c c_l / c_bar of the {wing} across the span at the trimmed C_L0: "
+                           f"{free_label} and {low_label}.",
+                     checks="Not a figure of the paper: it shows the reduced induced angle near "
+                            "the ground behind the finite-wing effects the paper discusses "
+                            "after Eq. 7; " + verdicts(claims, ("finite_wing_induced_angle",
+                                                                "tail_downwash_drop"))),
+    ]
+    if data.comparison is not None:
+        figs.append(FigureOutput(
+            "tableA1_vlm_vs_paper", None, "Derivatives vs height: vortex lattice beside Table "
+            "A1", plot_table_comparison(data.comparison, CL_0=CL_0),
+            shows="Each derivative of Table A1 against z, the paper's values and the vortex "
+                  "lattice's on the default geometry (the paper's panel-method geometry is not "
+                  "given; ours is documented in docs/paper_aircraft.md).",
+            checks=verdicts(claims, ("vlm_trends",))))
+    return tuple(figs)

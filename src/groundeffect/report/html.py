@@ -107,22 +107,24 @@ def _table_html(table) -> str:
 
 def _claims_html(claims) -> str:
     if not claims:
-        return "<p>No claim could be checked: no stage that checks one ran.</p>"
+        return "<p>No claim is in the inventory.</p>"
     rows = []
     for c in claims:
-        verdict = ('<td class="t ok">holds</td>' if c.holds is True else
-                   '<td class="t no">does not hold</td>' if c.holds is False else
-                   '<td class="t na">not judged</td>')
+        cls = {True: "ok", False: "no", None: "na"}[c.holds]
         rows.append(f'<tr><td class="t">{_e(c.source)}</td><td class="t">{_e(c.statement)}</td>'
-                    f'<td class="t">{_e(c.paper)}</td><td class="t">{_e(c.computed)}</td>'
-                    f'{verdict}<td class="t">{_e(c.note)}</td></tr>')
+                    f'<td class="t">{_e(c.paper)}</td><td class="t">{_e(c.criterion)}</td>'
+                    f'<td class="t">{_e(c.computed)}</td><td class="t {cls}">{_e(c.verdict)}</td>'
+                    f'<td class="t">{_e(c.note)}</td></tr>')
     n_ok = sum(c.holds is True for c in claims)
     n_no = sum(c.holds is False for c in claims)
-    return (f"<p>{n_ok} of {len(claims)} claims hold on this run, {n_no} do not"
-            f"{', the rest are not judged' if n_ok + n_no < len(claims) else ''}.</p>"
+    return (f'<p id="claims-counts" data-held="{n_ok}" data-not-held="{n_no}" '
+            f'data-not-judged="{len(claims) - n_ok - n_no}">Of the {len(claims)} claims of '
+            f"the inventory, {n_ok} hold on this run, {n_no} do not and "
+            f"{len(claims) - n_ok - n_no} are not judged (docs/claims.md lists them all).</p>"
             '<table id="claims"><thead><tr><th class="t">paper</th><th class="t">claim</th>'
-            '<th class="t">paper says</th><th class="t">this run</th><th class="t">verdict</th>'
-            '<th class="t">note</th></tr></thead><tbody>' + "".join(rows) + "</tbody></table>")
+            '<th class="t">paper says</th><th class="t">criterion</th><th class="t">this run</th>'
+            '<th class="t">verdict</th><th class="t">note</th></tr></thead><tbody>'
+            + "".join(rows) + "</tbody></table>")
 
 
 def render_html(result, images: dict[str, bytes]) -> str:
@@ -231,9 +233,8 @@ def run_info(result, files: list[str]) -> dict:
                       "matplotlib": matplotlib.__version__},
         "stages": [{"name": r.name, "status": r.status, "seconds": r.seconds,
                     "summary": r.summary} for r in result.records],
-        "claims": [{"key": c.key, "source": c.source, "statement": c.statement,
-                    "paper": c.paper, "computed": c.computed, "holds": c.holds,
-                    "note": c.note} for c in result.claims],
+        "claims": [c.as_dict() for c in result.claims],
+        "claims_counts": result.claim_counts,
         "files": sorted(files),
     }
 
