@@ -10,7 +10,6 @@ EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "wig_craft.toml"
 
 
 def test_wig_example_is_stable_in_height_at_cruise_and_not_above():
-    pytest.importorskip("groundeffect.derivatives.vlm_table")
     from groundeffect.config import load_aircraft
     from groundeffect.derivatives.vlm_table import solve_vlm_derivatives
 

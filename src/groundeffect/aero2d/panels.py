@@ -139,9 +139,9 @@ def solve_bodies(bodies: Sequence[tuple[np.ndarray, np.ndarray]], *, ground: boo
 
 
 def one_blas_thread():
-    """Context running LAPACK on one BLAS thread: for these small systems (N ~ 100-1000) the
-    threaded OpenBLAS LU was measured 200x slower on the shared 2-core machine (126 ms against
-    0.56 ms for N = 201)."""
+    """Context running LAPACK on one BLAS thread: for these small systems (N ~ 100-1000) a
+    threaded LU spends more on waking its threads than it saves, the more so on a loaded
+    machine."""
     try:
         from threadpoolctl import threadpool_limits
     except ImportError:  # pragma: no cover - optional speed-up

@@ -12,7 +12,7 @@ trailing edge and to +infinity along +x. The legs' nodes are shared with the pan
 (``next_index``), so the kernel sums them from the trailing edge forward: per pair it evaluates
 three finite segments (bound + one per edge) and, for trailing-edge panels, two semi-infinite
 legs, for each of the 1, 2 or 4 copies (real, y-image, ground images). The panel loop reads
-per-coordinate arrays and has no branches, so it vectorises (AVX2 on this machine); the legs'
+per-coordinate arrays and has no branches, so it vectorises (SIMD where the CPU has it); the legs'
 running sums along each strip are a second, scalar pass.
 
 Singular core: a point on a segment or on a leg's line (perpendicular distance, or distance
@@ -233,11 +233,11 @@ def _influence_parallel(points, a, b, an, bn, nxt, mirror_y, ground, core, rw2, 
     return out
 
 
-#: Below this many (point, panel, copy) evaluations the kernel runs on one thread: on the
-#: loaded 2-core machine, waking the second thread cost more than it saved (default
-#: configuration, 176 unknowns: 2.5 ms on one thread, median 11-16 ms on two). The parallel
-#: kernel on one thread is also 2.8x faster than the same loop compiled without
-#: ``parallel=True`` (7 ms), which is why there is no separate serial kernel.
+#: Below this many (point, panel, copy) evaluations the kernel runs on one thread: for small
+#: lattices (the default configuration has 176 unknowns) waking a second thread costs more
+#: than it saves, the more so on a loaded machine. The ``parallel=True`` kernel run on one
+#: thread is no slower than the same loop compiled without it, so there is no separate serial
+#: kernel. ``python benchmarks/bench_vlm.py`` prints assembly times by panel count.
 PARALLEL_MIN_WORK = 4_000_000
 
 

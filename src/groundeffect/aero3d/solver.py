@@ -115,8 +115,9 @@ def onset_velocity(points: np.ndarray, cg: np.ndarray, q_hat: float, c_ref: floa
 def solve_circulation(W_col: np.ndarray, normals: np.ndarray, onset: np.ndarray) -> np.ndarray:
     """Gamma (N,) or (N, K) from (W_col . n) Gamma = -onset . n; ``onset`` (N, 3) or (K, N, 3).
 
-    The LU factorisation runs on one BLAS thread: on a loaded 2-core machine OpenBLAS's
-    threaded getrf was measured 100x slower (0.36 s against 0.003 s at N = 504)."""
+    The LU factorisation runs on one BLAS thread: for systems of this size (N of a few
+    hundred) a threaded getrf spends more on waking its threads than it saves, the more so on
+    a loaded machine."""
     A = np.einsum("ijk,ik->ij", W_col, normals)
     rhs = -np.einsum("...ik,ik->i...", onset, normals)
     with _one_blas_thread():
@@ -133,8 +134,8 @@ def _one_blas_thread():
 
 @functools.lru_cache(maxsize=1)
 def _blas_controller():
-    """threadpoolctl's view of the loaded BLAS libraries, found once (scanning them costs 2 ms
-    a call)."""
+    """threadpoolctl's view of the loaded BLAS libraries, found once (scanning the loaded
+    libraries on every call would cost more than a small solve)."""
     try:
         from threadpoolctl import ThreadpoolController
     except ImportError:  # pragma: no cover

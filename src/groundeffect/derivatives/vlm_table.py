@@ -31,10 +31,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 
+from groundeffect.derivatives.height_stability import height_stability
 from groundeffect.derivatives.table import DerivativeSet, DerivativeTable
 from groundeffect.derivatives.trim import (TRIM_CONTROL, TrimPoint, solve_trim, with_deflection,
                                            with_incidence)
@@ -123,6 +124,39 @@ def _downwash(solution, tail: LiftingSurface, k: int) -> float:
     return float(arr[min(k, arr.size - 1)])
 
 
+@dataclass(frozen=True)
+class _Pair:
+    """Two solutions a step either side of a point: central differences of their fields."""
+
+    plus: Any
+    minus: Any
+    step: float
+
+    def d(self, name: str) -> float:
+        """d(field)/dx = (field(x + step) - field(x - step)) / (2 step)."""
+        return self.d_of(lambda s: getattr(s, name))
+
+    def d_of(self, value: Callable[[Any], float]) -> float:
+        """The central difference of ``value(solution)``."""
+        return (value(self.plus) - value(self.minus)) / (2.0 * self.step)
+
+
+def _pair(solve: Callable[[float], Any], x: float, step: float) -> _Pair:
+    """``solve`` at x + step and x - step."""
+    return _Pair(solve(x + step), solve(x - step), step)
+
+
+def _ground_pairs(geometry: AircraftGeometry, *, alpha: float, z: float,
+                  steps: Steps) -> tuple[_Pair, _Pair]:
+    """Solutions either side of (alpha, z): in alpha at constant H, in z at constant alpha (step
+    proportional to z)."""
+    solve_vlm, c = _solver(), geometry.c_ref
+    in_alpha = _pair(lambda a: solve_vlm(geometry, alpha=a, height=z * c), alpha, steps.alpha)
+    in_z = _pair(lambda zz: solve_vlm(geometry, alpha=alpha, height=zz * c), z,
+                 steps.z_rel * z)
+    return in_alpha, in_z
+
+
 def derivatives_at(geometry: AircraftGeometry, *, z: float, CL_0: float, profile_CD: float,
                    control: str | None = TRIM_CONTROL, steps: Steps = Steps(),
                    trim: TrimPoint | None = None, alphadot: str = "aircraft"
@@ -138,45 +172,38 @@ def derivatives_at(geometry: AircraftGeometry, *, z: float, CL_0: float, profile
     from groundeffect.aero3d import assemble_vlm, solve_assembled_cases
 
     g, a0 = trim.geometry, trim.alpha
-    da = steps.alpha
-    sp = solve_vlm(g, alpha=a0 + da, height=H)
-    sm = solve_vlm(g, alpha=a0 - da, height=H)
-    dz = steps.z_rel * z
-    zp = solve_vlm(g, alpha=a0, height=(z + dz) * c)
-    zm = solve_vlm(g, alpha=a0, height=(z - dz) * c)
+    in_alpha, in_z = _ground_pairs(g, alpha=a0, z=z, steps=steps)
     system = trim.system if trim.system is not None else assemble_vlm(g, alpha=a0, height=H)
     defl = trim.solution.control_deflections
-    qp, qm = solve_assembled_cases(system, [steps.q_hat, -steps.q_hat], control_deflections=defl)
+    in_q = _Pair(*solve_assembled_cases(system, [steps.q_hat, -steps.q_hat],
+                                        control_deflections=defl), steps.q_hat)
 
-    def d(p, m, name, h):
-        return (getattr(p, name) - getattr(m, name)) / (2.0 * h)
-
-    CL_alpha, CD_alpha, Cm_alpha = (d(sp, sm, n, da) for n in ("CL", "CD", "Cm"))
-    CL_z, CD_z, Cm_z = (d(zp, zm, n, dz) for n in ("CL", "CD", "Cm"))
-    Cm_q = d(qp, qm, "Cm", steps.q_hat)
+    CL_alpha, CD_alpha, Cm_alpha = (in_alpha.d(n) for n in ("CL", "CD", "Cm"))
+    CL_z, CD_z, Cm_z = (in_z.d(n) for n in ("CL", "CD", "Cm"))
+    Cm_q = in_q.d("Cm")
     if alphadot not in ALPHADOT_GRADIENTS:
         raise InputError(f"alphadot = {alphadot!r} is unknown; use one of "
                          f"{', '.join(ALPHADOT_GRADIENTS)}")
     Cm_alphadot = 0.0
     deps = Cm_it = arm = deps_rot = 0.0
     x_wing = quarter_chord_x(g.wing)
+    def in_incidence(surface: int) -> _Pair:
+        return _pair(lambda i: solve_vlm(with_incidence(g, surface, i), alpha=a0, height=H),
+                     0.0, steps.incidence)
+
     if g.tails and alphadot == "wing":
-        di = steps.incidence
-        wp = solve_vlm(with_incidence(g, 0, di), alpha=a0, height=H)
-        wm = solve_vlm(with_incidence(g, 0, -di), alpha=a0, height=H)
+        in_wing = in_incidence(0)
     for k, tail in enumerate(g.tails):
-        deps_a = (_downwash(sp, tail, k) - _downwash(sm, tail, k)) / (2.0 * da)
+        deps_a = in_alpha.d_of(lambda s: _downwash(s, tail, k))
         if alphadot == "wing":
             # the downwash's change with the wing's angle alone, the tail held in place
-            deps_k = (_downwash(wp, tail, k) - _downwash(wm, tail, k)) / (2.0 * di)
-            tp = solve_vlm(with_incidence(g, k + 1, di), alpha=a0, height=H)
-            tm = solve_vlm(with_incidence(g, k + 1, -di), alpha=a0, height=H)
-            cm_it = (tp.Cm - tm.Cm) / (2.0 * di)
+            deps_k = in_wing.d_of(lambda s: _downwash(s, tail, k))
+            cm_it = in_incidence(k + 1).d("Cm")
         else:
             # the static downwash gradient of the whole aircraft, and the tail's own moment per
             # tail angle of attack: d(Cm_tail)/dalpha = (dCm_tail/dalpha_t) (1 - deps/dalpha)
             deps_k = deps_a
-            cm_tail_alpha = (sp.Cm_surface[tail.name] - sm.Cm_surface[tail.name]) / (2.0 * da)
+            cm_tail_alpha = in_alpha.d_of(lambda s: s.Cm_surface[tail.name])
             cm_it = cm_tail_alpha / (1.0 - deps_k)
         arm_k = (quarter_chord_x(tail) - x_wing) * math.cos(a0)
         Cm_alphadot += cm_it * (arm_k / c) * deps_k
@@ -317,14 +344,10 @@ def sweep_alpha(geometry: AircraftGeometry, *, alphas: Sequence[float],
             s = solve_vlm(geometry, alpha=float(al), height=H)
             CL[i, j], CD[i, j], Cm[i, j] = s.CL, s.CD, s.Cm
             if with_hs and H is not None:
-                da, dz = steps.alpha, steps.z_rel * z
-                sp = solve_vlm(geometry, alpha=float(al) + da, height=H)
-                sm = solve_vlm(geometry, alpha=float(al) - da, height=H)
-                zp = solve_vlm(geometry, alpha=float(al), height=(z + dz) * c)
-                zm = solve_vlm(geometry, alpha=float(al), height=(z - dz) * c)
-                CLa, Cma = (sp.CL - sm.CL) / (2 * da), (sp.Cm - sm.Cm) / (2 * da)
-                CLz, Cmz = (zp.CL - zm.CL) / (2 * dz), (zp.Cm - zm.Cm) / (2 * dz)
-                HS[i, j] = CLz - Cmz / Cma * CLa
+                in_alpha, in_z = _ground_pairs(geometry, alpha=float(al), z=float(z),
+                                               steps=steps)
+                HS[i, j] = height_stability(in_alpha.d("CL"), in_z.d("CL"), in_alpha.d("Cm"),
+                                            in_z.d("Cm"))
     return AlphaSweep(alpha=a, z=zs, CL=CL, CD=CD, Cm=Cm, HS=HS)
 
 
@@ -348,11 +371,11 @@ def neutral_point(geometry: AircraftGeometry, *, CL_0: float, height: float | No
     wing's MAC leading edge] at the trim to ``CL_0`` at ``height`` [m] (None: free air)."""
     solve_vlm = _solver()
     trim = solve_trim(geometry, CL_target=CL_0, height=height, control=control)
-    sp = solve_vlm(trim.geometry, alpha=trim.alpha + steps.alpha, height=height)
-    sm = solve_vlm(trim.geometry, alpha=trim.alpha - steps.alpha, height=height)
+    in_alpha = _pair(lambda a: solve_vlm(trim.geometry, alpha=a, height=height), trim.alpha,
+                     steps.alpha)
     mac, x_mac, _ = geometry.wing.mean_aerodynamic_chord()
     h_cg = (geometry.x_cg - x_mac) / geometry.c_ref
-    return float(h_cg - (sp.Cm - sm.Cm) / (sp.CL - sm.CL))
+    return float(h_cg - in_alpha.d("Cm") / in_alpha.d("CL"))
 
 
 #: Heights z of the Fig. 4 sweep (None: free air) and its angles of attack [deg].
