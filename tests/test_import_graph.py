@@ -156,3 +156,16 @@ def test_the_walker_sees_a_cycle_hidden_in_a_function(tmp_path):
     assert set(graph["groundeffect.c"]) == {"groundeffect.a"}
     (pkg / "b" / "y.py").write_text("def f():\n    return 1\n")
     assert find_cycle(package_graph(pkg)) is None
+
+
+def test_every_module_of_the_package_imports():
+    """A broken module fails the suite even if no other test imports it (no module of the
+    package is optional: nothing catches its ImportError)."""
+    import importlib
+
+    root = SRC.parent
+    for path in sorted(SRC.rglob("*.py")):
+        name, _ = _module_name(path, SRC)
+        if name == "groundeffect.__main__":
+            continue   # runs the CLI on import
+        importlib.import_module(name)
