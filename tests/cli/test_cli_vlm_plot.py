@@ -6,6 +6,7 @@ from __future__ import annotations
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.pyplot  # noqa: E402
 
 
 def test_plot_writes_the_reports_vlm_figures(run_cli, tmp_path, monkeypatch):
@@ -20,6 +21,7 @@ def test_plot_writes_the_reports_vlm_figures(run_cli, tmp_path, monkeypatch):
         return figs
 
     monkeypatch.setattr(F, "vlm_figures", spy)
+    before = set(matplotlib.pyplot.get_fignums())
     out = tmp_path / "plots"
     code, stdout, err = run_cli("derivatives", "--source", "vlm", "--heights", "10,1",
                                 "--plot", str(out))
@@ -34,4 +36,4 @@ def test_plot_writes_the_reports_vlm_figures(run_cli, tmp_path, monkeypatch):
     # the report's sweep: free air and z = 2, 1, 0.5, alpha -4..12 deg, HS at every height
     assert data.sweep.z[0] != data.sweep.z[0] and data.sweep.z[1:].tolist() == [2.0, 1.0, 0.5]
     assert (data.sweep.HS[1:] == data.sweep.HS[1:]).all()
-    assert not matplotlib.pyplot.get_fignums()
+    assert set(matplotlib.pyplot.get_fignums()) == before     # every figure closed
