@@ -355,3 +355,23 @@ def test_vlm_stage_on_an_avl_file_with_chosen_heights():
     assert claims["vlm_trends"].holds is None              # about the paper's aircraft
     assert claims["tail_downwash_drop"].holds is not None  # about any geometry
     plt.close("all")
+
+
+def test_section_grid_moment_about_any_point_is_the_panel_solution_about_it():
+    """Another code path: the grid's affine transfer against section_derivatives solved with
+    the moment reference at the c.g. itself."""
+    from groundeffect.aero2d import section_derivatives
+    from groundeffect.geometry.airfoil import load_section
+    from groundeffect.pipeline.sections import section_grid
+
+    af = load_section("clarky")
+    grid = section_grid(af, np.radians([2.0, 12.0]), (0.5, 0.1))
+    assert grid.h_over_c.tolist() == [0.5, 0.1]
+    assert np.isnan(grid.CL[1, 1])                      # touches the ground at 12 deg, h/c 0.1
+    for x_cg in (0.1, 0.4):
+        Cma, Cmz = grid.moment_derivatives_about(x_cg)
+        direct = section_derivatives(af, np.radians(2.0), height_over_chord=0.5,
+                                     moment_reference=(x_cg, 0.0))
+        assert Cma[0, 0] == pytest.approx(direct.Cm_alpha, rel=1e-9)
+        assert Cmz[0, 0] == pytest.approx(direct.Cm_z, rel=1e-9)
+        assert direct.CL_z == pytest.approx(grid.CL_z[0, 0], rel=1e-12)

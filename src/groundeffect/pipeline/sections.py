@@ -5,16 +5,17 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Mapping, Optional
+from typing import Mapping
 
 import numpy as np
 
 from groundeffect.aero2d.flowfield import FlowField, flow_field
-from groundeffect.aero2d.section import solve_section
-from groundeffect.aero2d.sweeps import (LiftCurve, SectionDerivatives, lift_curves,
-                                        section_derivatives)
+from groundeffect.aero2d.section import section_derivatives, solve_section
+from groundeffect.aero2d.sweeps import LiftCurve, lift_curves
 from groundeffect.aircraft import Aircraft
 from groundeffect.derivatives import height_stability
+from groundeffect.errors import GeometryError
+from groundeffect.geometry.airfoil import Airfoil
 from groundeffect.geometry.airfoil import load_section
 from groundeffect.pipeline.records import ReportInputs, StageOutput
 from groundeffect.report import claims as C
@@ -25,13 +26,60 @@ SECTION_X_CG = 0.10
 
 
 @dataclass(frozen=True)
+class SectionGrid:
+    """Local height derivatives of the section (:func:`groundeffect.aero2d.section_derivatives`,
+    central differences of the panel solution) at every (h/c, alpha) of the sweep in ground
+    effect: ``h_over_c`` (n_h,) descending, ``alpha`` (n_a,) [rad]; ``CL``, ``CL_alpha``
+    [1/rad], ``CL_z`` [per unit h/c] (n_h, n_a); the moment derivatives about the leading edge
+    (``Cm_alpha_le``, ``Cm_z_le``) and the quarter chord (``Cm_alpha_c4``, ``Cm_z_c4``). NaN
+    where the section, or a difference step of it, would touch the ground."""
+
+    h_over_c: np.ndarray
+    alpha: np.ndarray
+    CL: np.ndarray
+    CL_alpha: np.ndarray
+    CL_z: np.ndarray
+    Cm_alpha_le: np.ndarray
+    Cm_z_le: np.ndarray
+    Cm_alpha_c4: np.ndarray
+    Cm_z_c4: np.ndarray
+
+    def moment_derivatives_about(self, x_cg: float) -> tuple[np.ndarray, np.ndarray]:
+        """(C_malpha, C_mz) about the chord point x_cg [fraction of c from the leading edge].
+        Exact: a moment about a point of the section is affine in the point's chord position."""
+        w = float(x_cg) / 0.25
+        return (self.Cm_alpha_le + w * (self.Cm_alpha_c4 - self.Cm_alpha_le),
+                self.Cm_z_le + w * (self.Cm_z_c4 - self.Cm_z_le))
+
+
+def section_grid(airfoil: Airfoil, alpha: np.ndarray, heights) -> SectionGrid:
+    """:class:`SectionGrid` of ``airfoil`` at the angles ``alpha`` [rad] and ``heights`` (h/c)."""
+    h = np.array(sorted(heights, reverse=True), dtype=float)
+    out = {k: np.full((h.size, alpha.size), np.nan) for k in (
+        "CL", "CL_alpha", "CL_z", "Cm_alpha_le", "Cm_z_le", "Cm_alpha_c4", "Cm_z_c4")}
+    for i, hk in enumerate(h):
+        for j, a in enumerate(alpha):
+            try:
+                le = section_derivatives(airfoil, float(a), height_over_chord=float(hk),
+                                         moment_reference=(0.0, 0.0))
+                c4 = section_derivatives(airfoil, float(a), height_over_chord=float(hk))
+            except GeometryError:  # a step of the difference would touch the ground
+                continue
+            out["CL"][i, j], out["CL_alpha"][i, j], out["CL_z"][i, j] = le.CL, le.CL_alpha, \
+                le.CL_z
+            out["Cm_alpha_le"][i, j], out["Cm_z_le"][i, j] = le.Cm_alpha, le.Cm_z
+            out["Cm_alpha_c4"][i, j], out["Cm_z_c4"][i, j] = c4.Cm_alpha, c4.Cm_z
+    return SectionGrid(h_over_c=h, alpha=np.asarray(alpha, float), **out)
+
+
+@dataclass(frozen=True)
 class SectionResults:
     """2D panel-method results of the report: the lift curves of Fig. 3 (free air first), the
     flow fields of Fig. 2 (free air first) and the height derivatives of the curves."""
 
     curves: tuple[LiftCurve, ...]
     fields: tuple[FlowField, ...]
-    derivatives: Optional[SectionDerivatives]
+    derivatives: SectionGrid
 
 
 def section_of(aircraft: Aircraft, default: str, *, embedded: bool) -> str:
@@ -60,7 +108,7 @@ def _gain_spans(curves: tuple[LiftCurve, ...]) -> dict[float, tuple[float, float
     return spans
 
 
-def _hs(d: SectionDerivatives, x_cg: float) -> np.ndarray:
+def _hs(d: SectionGrid, x_cg: float) -> np.ndarray:
     """HS (Eq. 4) at every point with the c.g. at ``x_cg``; NaN where not solved."""
     Cma, Cmz = d.moment_derivatives_about(x_cg)
     out = np.full(d.CL.shape, np.nan)
@@ -83,7 +131,7 @@ def _claims(inputs: ReportInputs, data: SectionResults) -> tuple[C.Claim, ...]:
 
     def cg_invariance():
         # c.g. from the leading edge to 2 % chord ahead of the most forward neutral point
-        x_n = 0.25 - d.Cm_alpha / d.CL_alpha
+        x_n = -0.25 * d.Cm_alpha_le / (d.Cm_alpha_c4 - d.Cm_alpha_le)   # C_malpha(x_n) = 0
         x_max = float(np.nanmin(x_n)) - 0.02
         h_cg = np.linspace(0.0, x_max, 6)
         return {"HS": np.array([_hs(d, x).ravel() for x in h_cg]), "h_cg": h_cg.tolist()}
@@ -113,8 +161,9 @@ def stage_sections(inputs: ReportInputs, done: Mapping[str, StageOutput]
         sol = solve_section(airfoil, np.radians([opts.streamline_alpha_deg]),
                             height_over_chord=None if h is None else np.array([h]))
         fields.append(flow_field(sol, 0, n_x=131, n_z=91))
-    derivs = section_derivatives(curves) if len(curves) > 2 else None
-    data = SectionResults(curves=curves, fields=tuple(fields), derivatives=derivs)
+    data = SectionResults(curves=curves, fields=tuple(fields),
+                          derivatives=section_grid(airfoil, np.radians(alpha_deg),
+                                                   opts.section_heights))
 
     rows = []
     for c in curves:
@@ -129,12 +178,7 @@ def stage_sections(inputs: ReportInputs, done: Mapping[str, StageOutput]
              "height_over_chord: quarter-chord height h/c (empty: free air); CL by pressure "
              "integration, CL_circulation = -2 Gamma/(V c); no value where the section would "
              "touch the ground")
-    if derivs is not None:
-        claims = _claims(inputs, data)
-    else:
-        claims = tuple(C.not_judged(k, "the section sweep needs at least two heights")
-                       for k in ("ram_effect", "clarky_CLz_negative",
-                                 "clarky_unstable_above_CL_0p5", "hs_cg_invariant_section"))
+    claims = _claims(inputs, data)
     spans = _gain_spans(curves)
     low = curves[-1]
     low_span = spans.get(low.height_over_chord)

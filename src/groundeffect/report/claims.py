@@ -465,7 +465,7 @@ INVENTORY: tuple[ClaimSpec, ...] = (
           "height: HS = C_Lz < 0", "C_Lz < 0 due to Fig. 3b",
           "C_Lz < 0 at every height over the angles where the section gains lift at the lowest "
           "height", "the paper ties C_Lz < 0 to the ram effect's gain of lift in Fig. 3b; "
-          "C_Lz by differences across the sweep heights", "sections", CLARK_Y,
+          "C_Lz by local central differences of the panel solution", "sections", CLARK_Y,
           check_clarky_CLz_negative),
     _spec("clarky_unstable_above_CL_0p5", "Fig. 3, Eqs. 1-4",
           "Trimmed above C_L = 0.5 at a c.g. with a positive static margin, the Clark Y loses "
