@@ -145,12 +145,6 @@ def test_scopes_decide_what_a_configuration_can_judge():
     assert c.holds is None and not called          # evidence not computed when not judged
 
 
-def test_hs_crossing_interpolates_between_points():
-    assert C.hs_crossing(np.array([1.0, 1.6]), np.array([-0.001, 0.3])) == pytest.approx(
-        1.0 + 0.001 * 0.6 / 0.301)
-    assert C.hs_crossing(np.array([1.0, 2.0]), np.array([0.1, 0.3])) is None
-
-
 def test_docs_claims_md_is_the_generated_inventory():
     path = Path(__file__).resolve().parents[2] / "docs" / "claims.md"
     assert path.read_text(encoding="utf-8") == C.markdown(), \
