@@ -1,0 +1,221 @@
+"""Fly an exported aircraft (:mod:`groundeffect.export.jsbsim`) in JSBSim and return its time
+history in our :class:`~groundeffect.simulation.flare.FlareHistory` form.
+
+Needs the optional ``jsbsim`` package (``pip install "groundeffect[jsbsim]"``).
+
+JSBSim set-up for a comparison with our flat-earth equations (stated once):
+
+- the planet of the export (flat_earth.xml: non-rotating sphere of 100 Earth radii, surface
+  gravity our g, J2 = 0) and the point-mass gravity model (simulation/gravity-model = 0);
+- the aircraft's own constant density (the export's default), no wind, no turbulence;
+- fixed time step ``dt`` with the 4th-order Adams-Bashforth integrators for all four states
+  (JSBSim's default for the rotational rate is Euler), after four Euler steps that fill the
+  multistep history (see ``_STARTUP_STEPS``);
+- touchdown: the c.g. height crossing the touchdown height, interpolated linearly between the
+  two steps around it (as our simulation's event on H).
+
+What remains different from our integration: JSBSim's alpha_dot (aero/alphadot-rad_sec) comes
+from the accelerations of the previous step, and the tables interpolate linearly in z.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from groundeffect.errors import InputError
+from groundeffect.export.jsbsim import FT, IC_NAME, PLANET_NAME, JSBSimInitial
+
+#: JSBSim integrator codes (FGPropagate::eIntegrateType): Euler, 4th-order Adams-Bashforth.
+_EULER, _AB4 = 1, 5
+#: Euler steps before the switch to Adams-Bashforth: JSBSim seeds the multistep history at
+#: run_ic with an acceleration that lacks the drag and thrust (a 1.7 ft/s^2 error along the
+#: path in the entry glide, which AB2-AB4 turn into a 0.004 ft/s step in V); four Euler steps
+#: fill the history with the true derivatives first.
+_STARTUP_STEPS = 4
+
+INSTALL_HINT = 'the jsbsim package is not installed; install it with pip install "groundeffect[jsbsim]"'
+
+
+@dataclass(frozen=True)
+class JSBSimRun:
+    """A JSBSim flight: status ("touchdown" or "no_touchdown"), touchdown values (NaN unless
+    touched down), the history (SI, FlareHistory columns) and the step dt [s]."""
+
+    status: str
+    touchdown: object
+    history: object
+    dt: float
+
+
+def import_jsbsim():
+    """The jsbsim module, or an InputError saying how to install it."""
+    try:
+        import jsbsim
+    except ModuleNotFoundError:
+        raise InputError(INSTALL_HINT) from None
+    return jsbsim
+
+
+class _Quiet:
+    """A JSBSim logger that drops every message (the console logger writes to stdout)."""
+
+    @staticmethod
+    def make(jsbsim):
+        class Quiet(jsbsim.FGLogger):
+            def set_level(self, level):
+                pass
+
+            def file_location(self, filename, line):
+                pass
+
+            def message(self, message):
+                pass
+
+            def format(self, fmt):
+                pass
+
+            def flush(self):
+                pass
+        return Quiet()
+
+
+def open_fdm(root: str | Path, name: str, *, dt: float):
+    """Load ``root/aircraft/name`` and its flat-earth planet; return the FGFDMExec (no IC yet)."""
+    jsbsim = import_jsbsim()
+    root = Path(root)
+    folder = root / "aircraft" / name
+    for f in (folder / f"{name}.xml", folder / f"{PLANET_NAME}.xml"):
+        if not f.is_file():
+            raise InputError(f"{f} does not exist; write the folder with `groundeffect export "
+                             f"jsbsim --out {root}` first")
+    if not (math.isfinite(dt) and 0 < dt <= 0.1):
+        raise InputError(f"time step dt = {dt!r} s must be in (0, 0.1]; give e.g. 0.005")
+    jsbsim.set_logger(_Quiet.make(jsbsim))
+    fdm = jsbsim.FGFDMExec(str(root), None)
+    fdm.set_debug_level(0)
+    fdm.disable_output()
+    if not fdm.load_model(name):
+        raise InputError(f"JSBSim could not load {folder / (name + '.xml')}; re-export it")
+    if not fdm.load_planet(str(folder / f"{PLANET_NAME}.xml"), False):
+        raise InputError(f"JSBSim could not load the planet {folder / (PLANET_NAME + '.xml')}")
+    fdm["simulation/gravity-model"] = 0
+    set_integrators(fdm, _EULER)
+    fdm.set_dt(float(dt))
+    return fdm
+
+
+def set_integrators(fdm, code: int) -> None:
+    """One integration scheme for the four states (FGPropagate::eIntegrateType code)."""
+    for key in ("rate/rotational", "rate/translational", "position/rotational",
+                "position/translational"):
+        fdm[f"simulation/integrator/{key}"] = code
+
+
+def set_initial(fdm, ini: JSBSimInitial, *, elevator_authority: float) -> None:
+    """Initial conditions from a :class:`JSBSimInitial` (replaces the exported IC file)."""
+    fdm["ic/lat-geod-deg"] = 0.0
+    fdm["ic/long-gc-deg"] = 0.0
+    fdm["ic/psi-true-rad"] = 0.0
+    fdm["ic/phi-rad"] = 0.0
+    fdm["ic/beta-rad"] = 0.0
+    fdm["ic/h-agl-ft"] = ini.H / FT
+    fdm["ic/vt-fps"] = ini.V / FT
+    fdm["ic/alpha-rad"] = ini.alpha
+    fdm["ic/gamma-rad"] = ini.gamma
+    fdm["ic/q-rad_sec"] = ini.q
+    fdm["fcs/elevator-entry-trim-norm"] = -ini.delta_Cm / elevator_authority
+    fdm["groundeffect/thrust-over-weight"] = ini.thrust_over_weight
+
+
+def fly_jsbsim(root: str | Path, name: str, *, ground_effect: bool = True,
+               flare_law: bool = True, throttle: str = "auto",
+               initial: JSBSimInitial | None = None, touchdown_height: float | None = None,
+               t_max: float = 60.0, dt: float = 0.005, law=None):
+    """Fly the exported aircraft ``name`` under ``root`` from its flare entry (or ``initial``).
+
+    ground_effect: tables at the c.g. height (True) or at the top height (False).
+    flare_law: the FCS flare law engaged (True) or the elevator held at its trim (False).
+    throttle: "auto" (T = D + W sin gamma) or "constant" (the entry T/W). touchdown_height [m]:
+    default the H0-consistent height the law was exported with is not stored in the file, so
+    3 m (the paper's). law: a FlareLaw whose gains replace the exported ones. Returns JSBSimRun.
+    """
+    from groundeffect.flare.law import ideal_height, ideal_height_rate
+    from groundeffect.simulation.flare import FlareHistory
+    from groundeffect.simulation.ideal import TouchdownValues
+
+    if throttle not in ("auto", "constant"):
+        raise InputError(f"throttle {throttle!r} is unknown; use auto or constant")
+    if not (math.isfinite(t_max) and t_max > 0):
+        raise InputError(f"t_max = {t_max!r} s must be > 0; give e.g. 60")
+    H_td = 3.0 if touchdown_height is None else float(touchdown_height)
+    if not (math.isfinite(H_td) and H_td > 0):
+        raise InputError(f"touchdown height {touchdown_height!r} m must be > 0; give e.g. 3")
+    fdm = open_fdm(root, name, dt=dt)
+    authority = fdm["fcs/elevator-authority-dCm"]
+    if initial is None:
+        if not fdm.load_ic(IC_NAME, True):
+            raise InputError(f"JSBSim could not read {IC_NAME}.xml in {Path(root) / 'aircraft' / name}")
+    else:
+        set_initial(fdm, initial, elevator_authority=authority)
+    fdm["groundeffect/ground-effect"] = 1.0 if ground_effect else 0.0
+    fdm["groundeffect/autothrottle"] = 1.0 if throttle == "auto" else 0.0
+    fdm["fcs/flare-law/engaged"] = 1.0 if flare_law else 0.0
+    if law is not None:
+        fdm["fcs/flare-law/V_R-rad_sec2_m"] = law.V_R
+        fdm["fcs/flare-law/T_v-sec"] = law.T_v
+        fdm["fcs/flare-law/t_F-sec"] = law.t_F
+    if initial is not None:
+        fdm["fcs/flare-law/H0-m"] = initial.H
+    fdm.run_ic()
+    H0, t_F = fdm["fcs/flare-law/H0-m"], fdm["fcs/flare-law/t_F-sec"]
+    W = fdm["inertia/mass-slugs"] * fdm["accelerations/gravity-ft_sec2"]
+    x0_ft = _north_ft(fdm)
+
+    def sample():
+        return (fdm.get_sim_time(), (_north_ft(fdm) - x0_ft) * FT, fdm["position/h-agl-ft"] * FT,
+                fdm["velocities/h-dot-fps"] * FT, fdm["velocities/vt-fps"] * FT,
+                fdm["flight-path/gamma-rad"], fdm["attitude/theta-rad"], fdm["aero/alpha-rad"],
+                fdm["velocities/q-rad_sec"], fdm["fcs/flare-law/theta-ddot-cmd-rad_sec2"],
+                fdm["groundeffect/thrust-lbs"] / W)
+
+    rows = [sample()]
+    status = "no_touchdown"
+    n_max = int(math.ceil(t_max / dt))
+    for k in range(n_max):
+        if k == _STARTUP_STEPS:
+            set_integrators(fdm, _AB4)
+        fdm.run()
+        rows.append(sample())
+        if rows[-1][2] <= H_td:
+            status = "touchdown"
+            break
+        if not all(math.isfinite(v) for v in rows[-1]):
+            break
+    Y = np.array(rows)
+    nan = float("nan")
+    td = TouchdownValues(time=nan, distance=nan, sink_rate=nan, pitch=nan)
+    if status == "touchdown":
+        a, b = Y[-2], Y[-1]
+        s = (a[2] - H_td) / (a[2] - b[2])
+        c = a + s * (b - a)
+        td = TouchdownValues(time=float(c[0]), distance=float(c[1]), sink_rate=float(-c[3]),
+                             pitch=float(c[6]))
+        Y = np.vstack([Y[:-1], c])
+    t = Y[:, 0]
+    hist = FlareHistory(t=t, x=Y[:, 1], H=Y[:, 2], H_dot=Y[:, 3], V=Y[:, 4], gamma=Y[:, 5],
+                        theta=Y[:, 6], alpha=Y[:, 7], q=Y[:, 8], theta_ddot_R=Y[:, 9],
+                        thrust_over_weight=Y[:, 10], H_ideal=ideal_height(t, H0=H0, t_F=t_F),
+                        H_dot_ideal=ideal_height_rate(t, H0=H0, t_F=t_F))
+    return JSBSimRun(status=status, touchdown=td, history=hist, dt=float(dt))
+
+
+def _north_ft(fdm) -> float:
+    """Distance flown north along the planet's surface [ft] (psi = 0)."""
+    return math.radians(fdm["position/lat-geod-deg"]) * fdm["metrics/terrain-radius"]
+
+
+__all__ = ["INSTALL_HINT", "JSBSimRun", "fly_jsbsim", "import_jsbsim", "open_fdm", "set_initial"]
