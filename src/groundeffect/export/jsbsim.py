@@ -391,6 +391,7 @@ def _aircraft_xml(*, name: str, description: str, p, geom_cg, span: float, mass:
     _sub(aero, "property", "groundeffect/ground-effect", value=1)
     _sub(aero, "property", "groundeffect/use-jsbsim-density", value=0)
     _sub(aero, "property", "groundeffect/rho-slugs_ft3", value=_num(rho_slugft3))
+    _sub(aero, "property", "groundeffect/touchdown-height-m", value=_num(touchdown_height))
     fn = _sub(aero, "function", name="groundeffect/z")
     _sub(fn, "description", "z = H / c_bar of the c.g. [-]")
     q = _sub(fn, "quotient")

@@ -83,8 +83,9 @@ class _Quiet:
         return Quiet()
 
 
-def open_fdm(root: str | Path, name: str, *, dt: float):
-    """Load ``root/aircraft/name`` and its flat-earth planet; return the FGFDMExec (no IC yet)."""
+def open_fdm(root: str | Path, name: str, *, dt: float, flat_earth: bool = True):
+    """Load ``root/aircraft/name`` and (``flat_earth``) its planet; return the FGFDMExec (no IC
+    yet). ``flat_earth=False`` keeps JSBSim's rotating WGS84 Earth and J2 gravity."""
     jsbsim = import_jsbsim()
     root = Path(root)
     folder = root / "aircraft" / name
@@ -100,9 +101,10 @@ def open_fdm(root: str | Path, name: str, *, dt: float):
     fdm.disable_output()
     if not fdm.load_model(name):
         raise InputError(f"JSBSim could not load {folder / (name + '.xml')}; re-export it")
-    if not fdm.load_planet(str(folder / f"{PLANET_NAME}.xml"), False):
-        raise InputError(f"JSBSim could not load the planet {folder / (PLANET_NAME + '.xml')}")
-    fdm["simulation/gravity-model"] = 0
+    if flat_earth:
+        if not fdm.load_planet(str(folder / f"{PLANET_NAME}.xml"), False):
+            raise InputError(f"JSBSim could not load the planet {folder / (PLANET_NAME + '.xml')}")
+        fdm["simulation/gravity-model"] = 0
     set_integrators(fdm, _EULER)
     fdm.set_dt(float(dt))
     return fdm
@@ -134,14 +136,18 @@ def set_initial(fdm, ini: JSBSimInitial, *, elevator_authority: float) -> None:
 def fly_jsbsim(root: str | Path, name: str, *, ground_effect: bool = True,
                flare_law: bool = True, throttle: str = "auto",
                initial: JSBSimInitial | None = None, touchdown_height: float | None = None,
-               t_max: float = 60.0, dt: float = 0.005, law=None):
+               t_max: float = 60.0, dt: float = 0.005, V_R: float | None = None,
+               T_v: float | None = None, flat_earth: bool = True,
+               jsbsim_density: bool = False):
     """Fly the exported aircraft ``name`` under ``root`` from its flare entry (or ``initial``).
 
     ground_effect: tables at the c.g. height (True) or at the top height (False).
     flare_law: the FCS flare law engaged (True) or the elevator held at its trim (False).
     throttle: "auto" (T = D + W sin gamma) or "constant" (the entry T/W). touchdown_height [m]:
-    default the H0-consistent height the law was exported with is not stored in the file, so
-    3 m (the paper's). law: a FlareLaw whose gains replace the exported ones. Returns JSBSimRun.
+    default the exported one (where the wheels touch). V_R [rad/s^2/m], T_v [s]: replace the
+    exported flare-law gains. t_max [s], dt [s]: end and step. flat_earth=False: JSBSim's rotating WGS84
+    Earth; jsbsim_density=True: JSBSim's standard atmosphere (both only to show what the
+    comparison set-up removes). Returns a JSBSimRun.
     """
     from groundeffect.flare.law import ideal_height, ideal_height_rate
     from groundeffect.simulation.flare import FlareHistory
@@ -151,10 +157,11 @@ def fly_jsbsim(root: str | Path, name: str, *, ground_effect: bool = True,
         raise InputError(f"throttle {throttle!r} is unknown; use auto or constant")
     if not (math.isfinite(t_max) and t_max > 0):
         raise InputError(f"t_max = {t_max!r} s must be > 0; give e.g. 60")
-    H_td = 3.0 if touchdown_height is None else float(touchdown_height)
+    fdm = open_fdm(root, name, dt=dt, flat_earth=flat_earth)
+    H_td = (fdm["groundeffect/touchdown-height-m"] if touchdown_height is None
+            else float(touchdown_height))
     if not (math.isfinite(H_td) and H_td > 0):
         raise InputError(f"touchdown height {touchdown_height!r} m must be > 0; give e.g. 3")
-    fdm = open_fdm(root, name, dt=dt)
     authority = fdm["fcs/elevator-authority-dCm"]
     if initial is None:
         if not fdm.load_ic(IC_NAME, True):
@@ -164,10 +171,12 @@ def fly_jsbsim(root: str | Path, name: str, *, ground_effect: bool = True,
     fdm["groundeffect/ground-effect"] = 1.0 if ground_effect else 0.0
     fdm["groundeffect/autothrottle"] = 1.0 if throttle == "auto" else 0.0
     fdm["fcs/flare-law/engaged"] = 1.0 if flare_law else 0.0
-    if law is not None:
-        fdm["fcs/flare-law/V_R-rad_sec2_m"] = law.V_R
-        fdm["fcs/flare-law/T_v-sec"] = law.T_v
-        fdm["fcs/flare-law/t_F-sec"] = law.t_F
+    fdm["groundeffect/use-jsbsim-density"] = 1.0 if jsbsim_density else 0.0
+    for key, value in (("V_R-rad_sec2_m", V_R), ("T_v-sec", T_v)):
+        if value is not None:
+            if not (math.isfinite(value) and value >= 0):
+                raise InputError(f"flare-law {key.split('-')[0]} = {value!r} must be >= 0")
+            fdm[f"fcs/flare-law/{key}"] = float(value)
     if initial is not None:
         fdm["fcs/flare-law/H0-m"] = initial.H
     fdm.run_ic()
