@@ -25,6 +25,7 @@ def test_files_are_the_jsbsim_folder_and_parse_as_xml(export):
     names = set(export.files)
     assert names == {"aircraft/paper_aircraft/paper_aircraft.xml",
                      "aircraft/paper_aircraft/flare_entry.xml",
+                     "aircraft/paper_aircraft/flare_entry_free_air.xml",
                      "aircraft/paper_aircraft/flat_earth.xml",
                      "aircraft/paper_aircraft/paper_aircraft-set.xml"}
     roots = {k: ET.fromstring(v).tag for k, v in export.files.items()}

@@ -99,21 +99,22 @@ def test_open_loop_without_ground_effect(folder, paper_aircraft):
     assert np.ptp(ours.history.V) > 0.3 and np.ptp(ours.history.theta) > math.radians(0.3)
 
 
-def test_closed_loop_flare_touches_down_with_ours(folder, paper_aircraft):
-    """The paper's law in JSBSim's FCS from the exported flare-entry IC file: touchdown time
-    within 2 ms and sink rate within 2 mm/s of our simulation (measured 0.1 ms, 0.3 mm/s), and
-    the differences shrink with the time step."""
+@pytest.mark.parametrize("ground_effect", [True, False])
+def test_closed_loop_flare_touches_down_with_ours(folder, paper_aircraft, ground_effect):
+    """The paper's law in JSBSim's FCS from the exported flare-entry IC file (its free-air twin
+    without ground effect): touchdown time within 2 ms and sink rate within 2 mm/s of our
+    simulation (measured 0.1 ms, 0.3 mm/s), and the differences shrink with the time step."""
     from groundeffect.dynamics.coefficients import build_coefficient_model
     from groundeffect.export.jsbsim_run import fly_jsbsim
     from groundeffect.simulation.flare import FlareInputs, simulate_flare
 
     root, export = folder
-    ours = simulate_flare(FlareInputs(parameters=paper_aircraft.parameters,
-                                      model=build_coefficient_model(paper_aircraft.derivatives)))
+    model = build_coefficient_model(paper_aircraft.derivatives, ground_effect=ground_effect)
+    ours = simulate_flare(FlareInputs(parameters=paper_aircraft.parameters, model=model))
     assert ours.touched_down
     errs = []
     for dt in (2 * DT, DT):
-        run = fly_jsbsim(root, export.name, dt=dt)
+        run = fly_jsbsim(root, export.name, dt=dt, ground_effect=ground_effect)
         assert run.status == "touchdown"
         errs.append((abs(run.touchdown.time - ours.touchdown.time),
                      abs(run.touchdown.sink_rate - ours.touchdown.sink_rate)))

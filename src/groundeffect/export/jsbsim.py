@@ -5,6 +5,7 @@ What is written (``write_jsbsim_folder``), relative to the output folder ROOT::
     aircraft/NAME/NAME.xml          the aircraft: metrics, mass_balance, ground_reactions,
                                     external_reactions (thrust), flight_control, aerodynamics
     aircraft/NAME/flare_entry.xml   initial conditions at the flare entry (trimmed glide)
+    aircraft/NAME/flare_entry_free_air.xml   the same entry trimmed without ground effect
     aircraft/NAME/flat_earth.xml    a planet for the comparison with our equations (see below)
     aircraft/NAME/NAME-set.xml      a minimal FlightGear aircraft description
 
@@ -44,6 +45,7 @@ and the altitude change of g are then below 1e-6 of the forces over a flare).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import re
 import xml.etree.ElementTree as ET
@@ -69,6 +71,7 @@ TABLE_NAMES: tuple[str, ...] = ("CL_0", "CL_alpha", "alpha_0", "CD_0", "CD_alpha
 
 #: File names inside aircraft/NAME/.
 IC_NAME = "flare_entry"
+IC_FREE_AIR_NAME = "flare_entry_free_air"
 PLANET_NAME = "flat_earth"
 
 _NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_-]{0,63}$")
@@ -108,7 +111,8 @@ class JSBSimExport:
 
     name: aircraft name (folder and file stem). files: relative path -> text. z: table
     breakpoints (H/c_bar of the c.g.). tables: TABLE_NAMES -> values at z (alpha_0 in rad).
-    initial: the flare-entry state. elevator_authority: |dC_m| at full elevator [-].
+    initial, initial_free_air: the flare-entry state trimmed with and without ground effect
+    (the same H, V and gamma). elevator_authority: |dC_m| at full elevator [-].
     mass [kg], I_yy [kg m^2], span [m], law gains (V_R [rad/s^2/m], T_v [s], t_F [s]) and H0 [m].
     """
 
@@ -117,6 +121,7 @@ class JSBSimExport:
     z: np.ndarray = field(repr=False)
     tables: dict = field(repr=False)
     initial: JSBSimInitial = None
+    initial_free_air: JSBSimInitial = None
     elevator_authority: float = 0.0
     mass: float = 0.0
     I_yy: float = 0.0
@@ -259,6 +264,7 @@ Units: JSBSim's (ft, lbf, slug); every value is converted exactly from our SI.""
 
 def _aircraft_xml(*, name: str, description: str, p, geom_cg, span: float, mass: float,
                   I_yy: float, z: np.ndarray, tables: dict, law, H0: float, initial: JSBSimInitial,
+                  initial_free_air: JSBSimInitial,
                   authority: float, touchdown_height: float, z_top: float) -> str:
     S_ft2 = p.c_bar ** 2 * p.aspect_ratio / FT ** 2
     c_ft, b_ft = p.c_bar / FT, span / FT
@@ -321,6 +327,8 @@ def _aircraft_xml(*, name: str, description: str, p, geom_cg, span: float, mass:
     ext = _sub(root, "external_reactions")
     _sub(ext, "property", "groundeffect/autothrottle", value=1)
     _sub(ext, "property", "groundeffect/thrust-over-weight", value=_num(initial.thrust_over_weight))
+    _sub(ext, "property", "groundeffect/free-air/thrust-over-weight",
+         value=_num(initial_free_air.thrust_over_weight))
     frc = _sub(ext, "force", name="thrust", frame="WIND")
     fn = _sub(frc, "function", name="groundeffect/thrust-lbs")
     _sub(fn, "description", "thrust [lbf]: autothrottle D + W sin(gamma), or (T/W) W")
@@ -339,6 +347,8 @@ def _aircraft_xml(*, name: str, description: str, p, geom_cg, span: float, mass:
     fcs = _sub(root, "flight_control", name=f"{name} FCS")
     _sub(fcs, "property", "fcs/elevator-authority-dCm", value=_num(authority))
     _sub(fcs, "property", "fcs/elevator-entry-trim-norm", value=_num(-initial.delta_Cm / authority))
+    _sub(fcs, "property", "groundeffect/free-air/elevator-entry-trim-norm",
+         value=_num(-initial_free_air.delta_Cm / authority))
     _sub(fcs, "property", "fcs/flare-law/engaged", value=1)
     _sub(fcs, "property", "fcs/flare-law/V_R-rad_sec2_m", value=_num(law.V_R))
     _sub(fcs, "property", "fcs/flare-law/T_v-sec", value=_num(law.T_v))
@@ -471,8 +481,9 @@ def _aircraft_xml(*, name: str, description: str, p, geom_cg, span: float, mass:
     return _to_text(root)
 
 
-def _ic_xml(name: str, ini: JSBSimInitial) -> str:
-    root = ET.Element("initialize", name=IC_NAME)
+def _ic_xml(name: str, ini: JSBSimInitial, *, ic_name: str = IC_NAME,
+            free_air: bool = False) -> str:
+    root = ET.Element("initialize", name=ic_name)
     _sub(root, "latitude", 0.0, unit="DEG")
     _sub(root, "longitude", 0.0, unit="DEG")
     _sub(root, "psi", 0.0, unit="RAD")
@@ -484,11 +495,15 @@ def _ic_xml(name: str, ini: JSBSimInitial) -> str:
     _sub(root, "gamma", ini.gamma, unit="RAD")
     _sub(root, "theta", ini.theta, unit="RAD")
     _sub(root, "q", ini.q, unit="RAD/SEC")
-    note = (f"{name}: the flare entry, a trimmed glide (groundeffect's simulate_flare entry): "
+    how = ("without ground effect (fly with groundeffect/ground-effect = 0, the elevator trim "
+           "groundeffect/free-air/elevator-entry-trim-norm and thrust "
+           "groundeffect/free-air/thrust-over-weight)" if free_air else "with ground effect")
+    note = (f"{name}: the flare entry, a glide trimmed {how} (groundeffect's simulate_flare "
+            "entry): "
             f"H = {ini.H:.4f} m (c.g.), V = {ini.V:.4f} m/s, gamma = {math.degrees(ini.gamma):.4f} "
             f"deg, alpha = {math.degrees(ini.alpha):.6f} deg. The elevator trim and thrust of this "
-            "entry are the defaults of fcs/elevator-entry-trim-norm and "
-            "groundeffect/thrust-over-weight in the aircraft file.")
+            "entry are properties of the aircraft file (the defaults are the ground-effect "
+            "ones: fcs/elevator-entry-trim-norm, groundeffect/thrust-over-weight).")
     return _to_text(root, note)
 
 
@@ -541,6 +556,8 @@ def build_jsbsim_export(aircraft, table, *, name: str, law=None, glide_angle: fl
     inputs = FlareInputs(parameters=p, model=model, law=law, glide_angle=glide_angle,
                          entry_height=entry_height, touchdown_height=touchdown_height)
     initial = JSBSimInitial.from_entry(trim_entry(inputs), p)
+    free = dataclasses.replace(inputs, model=build_coefficient_model(table, ground_effect=False))
+    initial_free_air = JSBSimInitial.from_entry(trim_entry(free), p)
     z = table_heights(table, n_heights)
     tables = sample_height_tables(model, z)
     span = p.c_bar * p.aspect_ratio
@@ -559,13 +576,17 @@ def build_jsbsim_export(aircraft, table, *, name: str, law=None, glide_angle: fl
         f"aircraft/{name}/{name}.xml": _aircraft_xml(
             name=name, description=description, p=p, geom_cg=cg, span=span, mass=mass,
             I_yy=I_yy, z=z, tables=tables, law=law, H0=inputs.H0, initial=initial,
+            initial_free_air=initial_free_air,
             authority=authority, touchdown_height=touchdown_height, z_top=float(z[-1])),
         f"aircraft/{name}/{IC_NAME}.xml": _ic_xml(name, initial),
+        f"aircraft/{name}/{IC_FREE_AIR_NAME}.xml": _ic_xml(
+            name, initial_free_air, ic_name=IC_FREE_AIR_NAME, free_air=True),
         f"aircraft/{name}/{PLANET_NAME}.xml": _planet_xml(p.g),
         f"aircraft/{name}/{name}-set.xml": _flightgear_set_xml(
             name, f"{p.name} (groundeffect export, longitudinal only)"),
     }
     return JSBSimExport(name=name, files=files, z=z, tables=tables, initial=initial,
+                        initial_free_air=initial_free_air,
                         elevator_authority=authority, mass=mass, I_yy=I_yy, span=span,
                         V_R=law.V_R, T_v=law.T_v, t_F=law.t_F, H0=inputs.H0,
                         touchdown_height=touchdown_height)
@@ -632,6 +653,6 @@ def read_height_tables(xml_text: str) -> tuple[np.ndarray, dict[str, np.ndarray]
     return z, out
 
 
-__all__ = ["FLAT_EARTH_RADIUS_FT", "FT", "IC_NAME", "JSBSimExport", "JSBSimInitial",
+__all__ = ["FLAT_EARTH_RADIUS_FT", "FT", "IC_FREE_AIR_NAME", "IC_NAME", "JSBSimExport", "JSBSimInitial",
            "PLANET_NAME", "SLUG", "TABLE_NAMES", "build_jsbsim_export", "default_name",
            "read_height_tables", "sample_height_tables", "table_heights", "write_jsbsim_folder"]

@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from groundeffect.errors import InputError
-from groundeffect.export.jsbsim import FT, IC_NAME, PLANET_NAME, JSBSimInitial
+from groundeffect.export.jsbsim import FT, IC_FREE_AIR_NAME, IC_NAME, PLANET_NAME, JSBSimInitial
 
 #: JSBSim integrator codes (FGPropagate::eIntegrateType): Euler, 4th-order Adams-Bashforth.
 _EULER, _AB4 = 1, 5
@@ -60,27 +60,34 @@ def import_jsbsim():
     return jsbsim
 
 
-class _Quiet:
-    """A JSBSim logger that drops every message (the console logger writes to stdout)."""
+def _collecting_logger(jsbsim, sink: list):
+    """A JSBSim logger that keeps warnings and errors in ``sink`` instead of printing them (the
+    console logger writes to stdout, which would corrupt a --json or CSV output)."""
 
-    @staticmethod
-    def make(jsbsim):
-        class Quiet(jsbsim.FGLogger):
-            def set_level(self, level):
-                pass
+    class Collect(jsbsim.FGLogger):
+        level = None
+        parts: list = []
 
-            def file_location(self, filename, line):
-                pass
+        def set_level(self, level):
+            self.level, self.parts = level, []
 
-            def message(self, message):
-                pass
+        def file_location(self, filename, line):
+            self.parts.append(f"{filename}:{line}: ")
 
-            def format(self, fmt):
-                pass
+        def message(self, message):
+            self.parts.append(message)
 
-            def flush(self):
-                pass
-        return Quiet()
+        def format(self, fmt):
+            pass
+
+        def flush(self):
+            if self.level is not None and self.level >= jsbsim.LogLevel.WARN:
+                text = " ".join("".join(self.parts).split())
+                if text:
+                    sink.append(text)
+            self.parts = []
+
+    return Collect()
 
 
 def open_fdm(root: str | Path, name: str, *, dt: float, flat_earth: bool = True):
@@ -95,15 +102,26 @@ def open_fdm(root: str | Path, name: str, *, dt: float, flat_earth: bool = True)
                              f"jsbsim --out {root}` first")
     if not (math.isfinite(dt) and 0 < dt <= 0.1):
         raise InputError(f"time step dt = {dt!r} s must be in (0, 0.1]; give e.g. 0.005")
-    jsbsim.set_logger(_Quiet.make(jsbsim))
+    messages: list[str] = []
+    jsbsim.set_logger(_collecting_logger(jsbsim, messages))
+
+    def why() -> str:
+        return f" ({messages[-1]})" if messages else ""
+
     fdm = jsbsim.FGFDMExec(str(root), None)
     fdm.set_debug_level(0)
     fdm.disable_output()
-    if not fdm.load_model(name):
-        raise InputError(f"JSBSim could not load {folder / (name + '.xml')}; re-export it")
+    try:
+        if not fdm.load_model(name):
+            raise InputError(f"JSBSim could not load {folder / (name + '.xml')}{why()}; "
+                             "re-export it")
+        if flat_earth:
+            planet = folder / f"{PLANET_NAME}.xml"
+            if not fdm.load_planet(str(planet), False):
+                raise InputError(f"JSBSim could not load the planet {planet}{why()}; re-export")
+    except jsbsim.BaseError as exc:
+        raise InputError(f"JSBSim refused {folder}: {exc}; re-export it") from None
     if flat_earth:
-        if not fdm.load_planet(str(folder / f"{PLANET_NAME}.xml"), False):
-            raise InputError(f"JSBSim could not load the planet {folder / (PLANET_NAME + '.xml')}")
         fdm["simulation/gravity-model"] = 0
     set_integrators(fdm, _EULER)
     fdm.set_dt(float(dt))
@@ -141,7 +159,8 @@ def fly_jsbsim(root: str | Path, name: str, *, ground_effect: bool = True,
                jsbsim_density: bool = False):
     """Fly the exported aircraft ``name`` under ``root`` from its flare entry (or ``initial``).
 
-    ground_effect: tables at the c.g. height (True) or at the top height (False).
+    ground_effect: tables at the c.g. height (True) or at the top height (False); from the
+    exported entry, the matching trim (flare_entry or flare_entry_free_air).
     flare_law: the FCS flare law engaged (True) or the elevator held at its trim (False).
     throttle: "auto" (T = D + W sin gamma) or "constant" (the entry T/W). touchdown_height [m]:
     default the exported one (where the wheels touch). V_R [rad/s^2/m], T_v [s]: replace the
@@ -164,8 +183,13 @@ def fly_jsbsim(root: str | Path, name: str, *, ground_effect: bool = True,
         raise InputError(f"touchdown height {touchdown_height!r} m must be > 0; give e.g. 3")
     authority = fdm["fcs/elevator-authority-dCm"]
     if initial is None:
-        if not fdm.load_ic(IC_NAME, True):
-            raise InputError(f"JSBSim could not read {IC_NAME}.xml in {Path(root) / 'aircraft' / name}")
+        ic = IC_NAME if ground_effect else IC_FREE_AIR_NAME
+        if not fdm.load_ic(ic, True):
+            raise InputError(f"JSBSim could not read {ic}.xml in {Path(root) / 'aircraft' / name}"
+                             "; re-export it")
+        if not ground_effect:
+            for key in ("fcs/elevator-entry-trim-norm", "groundeffect/thrust-over-weight"):
+                fdm[key] = fdm["groundeffect/free-air/" + key.split("/")[-1]]
     else:
         set_initial(fdm, initial, elevator_authority=authority)
     fdm["groundeffect/ground-effect"] = 1.0 if ground_effect else 0.0
