@@ -190,3 +190,32 @@ def test_environment_matters(folder, paper_aircraft):
         run = _fly(folder, paper_aircraft, entry, ground_effect=True, throttle="constant", **kw)
         d, _ = _differences(ours, run)
         assert d["H"] > 10 * 1e-3 * inputs.H0, (kw, d)
+
+
+def test_flare_with_a_trim_angle_and_height_varying_lift(paper_aircraft, tmp_path):
+    """A second table through the whole chain: alpha_0 = 8 deg out of ground effect (as the
+    vortex lattice gives; Table A1 leaves it unknown, so alpha is measured from it there) and a
+    C_L0 that changes with height. JSBSim and ours touch down together, with and without
+    ground effect, at pitch attitudes of several degrees (the gear must not touch first)."""
+    from groundeffect.derivatives.table import DerivativeTable
+    from groundeffect.dynamics.coefficients import build_coefficient_model
+    from groundeffect.export.jsbsim import build_jsbsim_export, write_jsbsim_folder
+    from groundeffect.export.jsbsim_run import fly_jsbsim
+    from groundeffect.simulation.flare import FlareInputs, simulate_flare
+
+    base = paper_aircraft.derivatives
+    cols = {k: np.asarray(v, dtype=float) for k, v in base.columns.items()}
+    cols["CL_0"] = np.array([1.70, 1.74, 1.77, 1.79, 1.80])      # z = 0.5 ... 10 (ascending)
+    cols["alpha_0"] = np.full(5, math.radians(8.0))
+    table = DerivativeTable(z=base.z, columns=cols, method=base.method, source="test table")
+    write_jsbsim_folder(build_jsbsim_export(paper_aircraft, table, name="alpha8"), tmp_path)
+    for ge in (True, False):
+        ours = simulate_flare(FlareInputs(parameters=paper_aircraft.parameters,
+                                          model=build_coefficient_model(table,
+                                                                        ground_effect=ge)))
+        run = fly_jsbsim(tmp_path, "alpha8", ground_effect=ge, dt=DT)
+        assert ours.status == run.status == "touchdown"
+        assert ours.touchdown.pitch > math.radians(3.0)
+        assert abs(run.touchdown.time - ours.touchdown.time) < 2e-3
+        assert abs(run.touchdown.sink_rate - ours.touchdown.sink_rate) < 2e-3
+        assert abs(run.touchdown.pitch - ours.touchdown.pitch) < 1e-4

@@ -257,8 +257,8 @@ NOT MODELLED
   side force, rolling and yawing moments (all zero: symmetric flight stays symmetric; Ixx, Izz
   are placeholders), stall, compressibility, engine dynamics and thrust moments, elevator
   hinge moments and actuator lag, landing-gear geometry beyond three nominal contact points
-  (the wheels touch at H = touchdown height of the c.g.), the offset between the c.g. and the
-  mean quarter-chord point in H.
+  (the mains below the c.g. touch when the c.g. is at touchdown height x cos(theta)), the
+  offset between the c.g. and the mean quarter-chord point in H.
 Units: JSBSim's (ft, lbf, slug); every value is converted exactly from our SI."""
 
 
@@ -300,19 +300,20 @@ def _aircraft_xml(*, name: str, description: str, p, geom_cg, span: float, mass:
     _sub(mb, "emptywt", m_slug * JSBSIM_SLUG_TO_LB, unit="LBS")
     _xyz(mb, "location", cg_in, "IN").set("name", "CG")
 
-    # Ground reactions: mains just aft of the c.g., nose gear forward and shorter, so that the
-    # mains touch first at H = touchdown height for pitch attitudes down to about -10 deg.
+    # Ground reactions (nominal): the mains directly below the c.g. at touchdown_height, so the
+    # wheels touch when the c.g. is at touchdown_height cos(theta), never before our touchdown
+    # event (the c.g. at touchdown_height); a short nose gear 2 c_bar ahead that clears the
+    # ground at that height for theta > -10 deg.
     W_lbf = m_slug * p.g / FT
     gr = _sub(root, "ground_reactions")
-    gear = (("NOSE", -0.4 * span, 0.0, 0.15, 0.1),
-            ("LEFT_MAIN", 0.02 * span, -0.08 * span, 0.0, 0.45),
-            ("RIGHT_MAIN", 0.02 * span, 0.08 * span, 0.0, 0.45))
-    for gname, dx, y, dz, share in gear:
+    gear = (("NOSE", -2.0 * p.c_bar, 0.0, 0.4 * touchdown_height, 0.1),
+            ("LEFT_MAIN", 0.0, -0.08 * span, touchdown_height, 0.45),
+            ("RIGHT_MAIN", 0.0, 0.08 * span, touchdown_height, 0.45))
+    for gname, dx, y, length, share in gear:
         k = share * W_lbf / (0.3 / FT)                  # 0.3 m static deflection
         cdamp = 2.0 * 0.6 * math.sqrt(k * share * m_slug)
         c = _sub(gr, "contact", type="BOGEY", name=gname)
-        loc = (cg_in[0] + dx / FT * 12.0, y / FT * 12.0,
-               cg_in[2] + (dz * span - touchdown_height) / FT * 12.0)
+        loc = (cg_in[0] + dx / FT * 12.0, y / FT * 12.0, cg_in[2] - length / FT * 12.0)
         _xyz(c, "location", loc, "IN")
         _sub(c, "static_friction", 0.8)
         _sub(c, "dynamic_friction", 0.5)
