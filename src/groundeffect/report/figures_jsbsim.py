@@ -80,6 +80,7 @@ def plot_jsbsim_comparison(ours, jsbsim_run, *, title: str = "Flare: JSBSim agai
         ax.plot(h.t, getattr(h, key) * scale, color="tab:red", ls="--", label="JSBSim")
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
+        ax.ticklabel_format(axis="y", useOffset=False)
         d = ax.twinx()
         diff = (np.interp(tt, h.t, getattr(h, key)) - np.interp(tt, g.t, getattr(g, key))) * scale
         d.plot(tt, diff, color="0.4", lw=0.8)
