@@ -37,10 +37,13 @@ def test_export_with_plot_and_positional_config(run_cli, tmp_path):
 
 @pytest.mark.parametrize("args, needle", [
     (("--source", "bogus"), "bogus"),
-    (("--gain", "-1"), "--gain"),
+    (("--gain", "-1"), "gain V_R"),
+    (("--Tv", "nan"), "T_v"),
+    (("--touchdown-height", "30"), "touchdown height"),
     (("--name", "../x"), "name"),
     (("--n-heights", "1"), "--n-heights"),
-    (("--glide-deg", "0"), "--glide-deg"),
+    (("--glide-deg", "0"), "glide angle"),
+    (("--glide-deg", "45"), "glide angle"),
 ])
 def test_export_bad_input_exits_2_and_writes_nothing(run_cli, tmp_path, args, needle):
     out = tmp_path / "jsb"

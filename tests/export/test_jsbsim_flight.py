@@ -122,6 +122,11 @@ def test_closed_loop_flare_touches_down_with_ours(folder, paper_aircraft, ground
     assert errs[1][1] < errs[0][1] and errs[1][0] < errs[0][0], errs
     d, _ = _differences(ours, run)
     assert d["H"] < 1e-3 * ours.inputs.H0 and d["theta"] < 1e-4, d
+    # the FCS law is the paper's: our FlareLaw at JSBSim's own (t, H, H_dot) gives its command
+    h = run.history
+    law = ours.inputs.law
+    expected = law.commanded_pitch_acceleration(h.t, h.H, h.H_dot, H0=ours.inputs.H0)
+    assert np.allclose(h.theta_ddot_R[:-1], expected[:-1], rtol=1e-9, atol=1e-9)
     # the law worked in JSBSim as in ours: touchdown well before the free glide's
     assert run.touchdown.sink_rate < 0.5 * 3.49
 

@@ -56,22 +56,13 @@ def export_jsbsim_command(
 ) -> None:
     """Write a JSBSim aircraft folder (aircraft XML, flare-entry IC, flat-earth planet,
     FlightGear -set file) with our ground-effect aerodynamics; see docs/jsbsim.md."""
-    from groundeffect.cli.flare import _check
     from groundeffect.derivatives.sources import derivative_table
     from groundeffect.export.jsbsim import build_jsbsim_export, default_name, write_jsbsim_folder
     from groundeffect.flare.law import FlareLaw
 
     if out is None:
         raise InputError("--out is required: give the folder to write, e.g. --out jsbsim")
-    _check("--gain", gain, low=0.0, strict=False, unit=" rad/s^2/m", example="0.03")
-    _check("--Tv", Tv, low=0.0, strict=False, unit=" s", example="2")
-    _check("--glide-deg", glide_deg, low=0.0, strict=True, unit=" deg", example="3")
-    if glide_deg > 30.0:
-        raise InputError(f"--glide-deg must be <= 30 deg, got {glide_deg:g}; give e.g. "
-                         "--glide-deg 3")
-    _check("--touchdown-height", touchdown_height, low=0.0, strict=True, unit=" m", example="3")
-    if entry_height is not None:
-        _check("--entry-height", entry_height, low=0.0, strict=True, unit=" m", example="17")
+    # the flare-case values are checked where they are used (FlareLaw, FlareInputs)
     if n_heights < 2 or n_heights > 5000:
         raise InputError(f"--n-heights must be in 2..5000, got {n_heights}; give e.g. 241")
     if plot is not None and plot.suffix.lower() not in (".png", ".svg", ".pdf"):
