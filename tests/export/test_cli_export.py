@@ -104,4 +104,4 @@ def test_fly_jsbsim_without_jsbsim_says_how_to_install(run_cli, tmp_path, monkey
     monkeypatch.setitem(sys.modules, "jsbsim", None)
     code, stdout, err = run_cli("fly-jsbsim", str(tmp_path))
     assert code == 2 and stdout == ""
-    assert 'pip install "groundeffect[jsbsim]"' in err and err.count("\n") == 1
+    assert "pip install jsbsim" in err and err.count("\n") == 1

@@ -13,8 +13,8 @@ import math
 import numpy as np
 import pytest
 
-jsbsim = pytest.importorskip("jsbsim", reason="JSBSim is the optional peer (pip install "
-                                              "'groundeffect[jsbsim]')")
+jsbsim = pytest.importorskip("jsbsim", reason="JSBSim is the optional peer (pip install -e "
+                                              "'.[jsbsim]')")
 
 DT = 0.005
 

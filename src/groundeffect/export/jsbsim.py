@@ -38,7 +38,8 @@ linearly where our model is cubic in ln z)::
   symmetric flight stays exactly symmetric; Ixx and Izz are placeholders.
 
 The planet file: JSBSim flies a rotating WGS84 Earth with J2 gravity (g = 9.78-9.83 m/s^2 and
-Coriolis terms of 2 Omega V ~ 0.01 m/s^2, i.e. ~0.5 m of height over 10 s). flat_earth.xml is a
+Coriolis terms of 2 Omega V ~ 0.01 m/s^2; in the open-loop descent of docs/jsbsim.md the height
+then differs from ours by 1.1 m). flat_earth.xml is a
 non-rotating sphere of 100 Earth radii with GM set so that g = our g at the ground (curvature
 and the altitude change of g are then below 1e-6 of the forces over a flare).
 """
@@ -120,17 +121,17 @@ class JSBSimExport:
     files: dict = field(repr=False)
     z: np.ndarray = field(repr=False)
     tables: dict = field(repr=False)
-    initial: JSBSimInitial = None
-    initial_free_air: JSBSimInitial = None
-    elevator_authority: float = 0.0
-    mass: float = 0.0
-    I_yy: float = 0.0
-    span: float = 0.0
-    V_R: float = 0.0
-    T_v: float = 0.0
-    t_F: float = 0.0
-    H0: float = 0.0
-    touchdown_height: float = 0.0
+    initial: JSBSimInitial
+    initial_free_air: JSBSimInitial
+    elevator_authority: float
+    mass: float
+    I_yy: float
+    span: float
+    V_R: float
+    T_v: float
+    t_F: float
+    H0: float
+    touchdown_height: float
 
     @property
     def aircraft_file(self) -> str:
@@ -194,8 +195,8 @@ def _val(parent, value: float):
     return _sub(parent, "value", value)
 
 
-def _xyz(parent, tag: str, xyz, unit: str):
-    el = _sub(parent, tag, unit=unit)
+def _xyz(parent, tag: str, xyz, unit: str | None):
+    el = _sub(parent, tag, **({} if unit is None else {"unit": unit}))
     for axis, v in zip("xyz", xyz):
         _sub(el, axis, v)
     return el
@@ -324,7 +325,7 @@ def _aircraft_xml(*, name: str, description: str, p, geom_cg, span: float, mass:
         _sub(c, "brake_group", "NONE")
         _sub(c, "retractable", "0")
 
-    # Thrust along the flight path through the c.g. (WIND frame: x is aft along the drag).
+    # Thrust along the flight path through the c.g.
     ext = _sub(root, "external_reactions")
     _sub(ext, "property", "groundeffect/autothrottle", value=1)
     _sub(ext, "property", "groundeffect/thrust-over-weight", value=_num(initial.thrust_over_weight))
@@ -342,7 +343,9 @@ def _aircraft_xml(*, name: str, description: str, p, geom_cg, span: float, mass:
     _product(ite, ("p", "groundeffect/thrust-over-weight"), ("p", "inertia/mass-slugs"),
              ("p", "accelerations/gravity-ft_sec2"))
     _xyz(frc, "location", cg_in, "IN")
-    _xyz(frc, "direction", (1.0, 0.0, 0.0), "IN").attrib.pop("unit")
+    # JSBSim's WIND frame for external forces: +x is forward along the velocity (checked by the
+    # trimmed entry staying trimmed, tests/export/test_jsbsim_flight.py)
+    _xyz(frc, "direction", (1.0, 0.0, 0.0), None)
 
     # Flight control: elevator channel and the flare law.
     fcs = _sub(root, "flight_control", name=f"{name} FCS")
@@ -484,6 +487,8 @@ def _aircraft_xml(*, name: str, description: str, p, geom_cg, span: float, mass:
 
 def _ic_xml(name: str, ini: JSBSimInitial, *, ic_name: str = IC_NAME,
             free_air: bool = False) -> str:
+    if ini.q != 0.0:   # JSBSim's version-1 IC file has no pitch rate
+        raise InputError(f"the entry pitch rate must be 0 for an IC file, got {ini.q!r} rad/s")
     root = ET.Element("initialize", name=ic_name)
     _sub(root, "latitude", 0.0, unit="DEG")
     _sub(root, "longitude", 0.0, unit="DEG")
@@ -495,7 +500,6 @@ def _ic_xml(name: str, ini: JSBSimInitial, *, ic_name: str = IC_NAME,
     _sub(root, "alpha", ini.alpha, unit="RAD")
     _sub(root, "gamma", ini.gamma, unit="RAD")
     _sub(root, "theta", ini.theta, unit="RAD")
-    _sub(root, "q", ini.q, unit="RAD/SEC")
     how = ("without ground effect (fly with groundeffect/ground-effect = 0, the elevator trim "
            "groundeffect/free-air/elevator-entry-trim-norm and thrust "
            "groundeffect/free-air/thrust-over-weight)" if free_air else "with ground effect")

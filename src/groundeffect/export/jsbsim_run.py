@@ -1,7 +1,7 @@
 """Fly an exported aircraft (:mod:`groundeffect.export.jsbsim`) in JSBSim and return its time
 history in our :class:`~groundeffect.simulation.flare.FlareHistory` form.
 
-Needs the optional ``jsbsim`` package (``pip install "groundeffect[jsbsim]"``).
+Needs the optional ``jsbsim`` package (``pip install -e ".[jsbsim]"`` or ``pip install jsbsim``).
 
 JSBSim set-up for a comparison with our flat-earth equations (stated once):
 
@@ -37,7 +37,8 @@ _EULER, _AB4 = 1, 5
 #: fill the history with the true derivatives first.
 _STARTUP_STEPS = 4
 
-INSTALL_HINT = 'the jsbsim package is not installed; install it with pip install "groundeffect[jsbsim]"'
+INSTALL_HINT = ('the jsbsim package is not installed; install it with pip install jsbsim (or pip '
+                'install -e ".[jsbsim]" in the groundeffect source tree)')
 
 
 @dataclass(frozen=True)
