@@ -14,8 +14,9 @@ _FACTORS = (("CL_alpha", r"$C_{L\alpha}$"), ("CD_0", r"$C_{D0}$ (trim line)"),
 def plot_jsbsim_tables(export, *, b_over_c: float, table=None):
     """Four panels against z = H/c_bar (log axis, h/b on top): height factors k(z) = X(z) /
     X(z_max) of the slopes and the trim-line drag, the trim line alpha_0(z) [deg], C_m0(z), and
-    lift and drag at a fixed alpha over their free-air values (JSBSim's kCLge, kCDge). ``table``: a DerivativeTable whose own heights are
-    marked. Returns the matplotlib Figure."""
+    lift and drag at a fixed alpha over their free-air values (JSBSim's kCLge, kCDge).
+    ``table``: a DerivativeTable whose own heights are marked and whose own slopes are drawn as
+    dots on the factors. Returns the matplotlib Figure."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -27,7 +28,10 @@ def plot_jsbsim_tables(export, *, b_over_c: float, table=None):
     for key, label in _FACTORS:
         ref = tab[key][-1]
         if ref != 0:
-            ax.plot(z, tab[key] / ref, label=label)
+            line, = ax.plot(z, tab[key] / ref, label=label)
+            if table is not None and key in table.columns and key != "CD_0":
+                col = np.asarray(table.columns[key], dtype=float)   # the table's own numbers
+                ax.plot(table.z, col / col[-1], "o", ms=4, color=line.get_color())
     ax.axhline(1.0, color="0.6", lw=0.8)
     ax.set_ylabel(r"factor $k(z) = X(z)/X(z_{max})$")
     ax.legend(fontsize=8, ncol=2)
