@@ -20,6 +20,9 @@ def test_plot_writes_the_reports_vlm_figures(run_cli, tmp_path, monkeypatch):
         return figs
 
     monkeypatch.setattr(F, "vlm_figures", spy)
+    import matplotlib.pyplot as plt
+
+    open_before = set(plt.get_fignums())
     out = tmp_path / "plots"
     code, stdout, err = run_cli("derivatives", "--source", "vlm", "--heights", "10,1",
                                 "--plot", str(out))
@@ -34,4 +37,4 @@ def test_plot_writes_the_reports_vlm_figures(run_cli, tmp_path, monkeypatch):
     # the report's sweep: free air and z = 2, 1, 0.5, alpha -4..12 deg, HS at every height
     assert data.sweep.z[0] != data.sweep.z[0] and data.sweep.z[1:].tolist() == [2.0, 1.0, 0.5]
     assert (data.sweep.HS[1:] == data.sweep.HS[1:]).all()
-    assert not matplotlib.pyplot.get_fignums()
+    assert set(plt.get_fignums()) <= open_before  # the command closes the figures it drew
