@@ -31,10 +31,11 @@ from groundeffect.export.jsbsim import FT, IC_FREE_AIR_NAME, IC_NAME, PLANET_NAM
 
 #: JSBSim integrator codes (FGPropagate::eIntegrateType): Euler, 4th-order Adams-Bashforth.
 _EULER, _AB4 = 1, 5
-#: Euler steps before the switch to Adams-Bashforth: JSBSim seeds the multistep history at
-#: run_ic with an acceleration that lacks the drag and thrust (a 1.7 ft/s^2 error along the
-#: path in the entry glide, which AB2-AB4 turn into a 0.004 ft/s step in V); four Euler steps
-#: fill the history with the true derivatives first.
+#: Euler steps before the switch to Adams-Bashforth. JSBSim initialises the multistep history
+#: only approximately at run_ic (its maintainers say so in JSBSim-Team/jsbsim#248); in the entry
+#: glide the seed acts like an acceleration without drag and thrust (1.7 ft/s^2 along the path,
+#: a 0.004 ft/s step in V with AB2-AB4, none with Euler). Four Euler steps fill the history
+#: with the true derivatives first.
 _STARTUP_STEPS = 4
 
 INSTALL_HINT = ('the jsbsim package is not installed; install it with pip install jsbsim (or pip '
