@@ -80,6 +80,10 @@ def test_open_loop_descent_through_ground_effect(folder, paper_aircraft, throttl
     assert np.ptp(ours.history.theta) > math.radians(1.5)
     if throttle == "constant":
         assert np.ptp(ours.history.V) > 1.0
+    else:
+        # the autothrottle (D + W sin gamma along the path) holds V in JSBSim as in Eq. A1, and
+        # the Euler start-up removes the first Adams-Bashforth step's 1.3e-3 m/s drop
+        assert d["V"] < 1e-6, d
     assert run.touchdown.time == pytest.approx(ours.touchdown.time, abs=2e-3)
     assert run.touchdown.sink_rate == pytest.approx(ours.touchdown.sink_rate, abs=2e-3)
 
