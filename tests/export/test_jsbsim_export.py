@@ -175,3 +175,18 @@ def test_bad_name_and_heights_are_input_errors(paper_aircraft):
         build_jsbsim_export(paper_aircraft, paper_aircraft.derivatives, name="../evil")
     with pytest.raises(InputError, match="n_heights"):
         build_jsbsim_export(paper_aircraft, paper_aircraft.derivatives, name="a", n_heights=1)
+
+
+def test_without_geometry_the_cg_is_the_quarter_chord(paper_aircraft):
+    """A configuration with a derivative table but no geometry: the c.g. (and reference point)
+    go to the quarter chord of a root at x = 0, and the name to a generic one."""
+    import dataclasses
+
+    from groundeffect.export.jsbsim import FT, build_jsbsim_export, default_name
+
+    bare = dataclasses.replace(paper_aircraft, geometry=None, source=None)
+    e = build_jsbsim_export(bare, bare.derivatives, name=default_name(bare))
+    assert e.name == "groundeffect_aircraft"
+    root = ET.fromstring(e.files[e.aircraft_file])
+    x = float(root.find("mass_balance/location[@name='CG']/x").text) / 12 * FT
+    assert x == pytest.approx(0.25 * paper_aircraft.parameters.c_bar, rel=1e-14)
