@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from groundeffect.dynamics.linear import build_linear_model
-from groundeffect.flare.closed_loop import FlareController, build_closed_loop
+from groundeffect.flare.closed_loop import build_closed_loop
+from groundeffect.flare.law import FlareLaw
 
 
 def _c(pair):
@@ -57,7 +58,7 @@ def test_modes_closed_loop(run_cli, paper_aircraft):
     data = json.loads(out)
     assert len(data["polynomial"]) == 5 and [m["name"] for m in data["modes"]] == ["alpha", "P"]
     cl = build_closed_loop(paper_aircraft.derivatives.at(1.0), paper_aircraft.parameters,
-                           FlareController(0.03, 2.0))
+                           FlareLaw(0.03, 2.0))
     np.testing.assert_allclose(np.sort_complex([_c(r) for r in data["roots"]]),
                                np.sort_complex(cl.eigenvalues()), rtol=1e-9)
     assert data["K_hat"] == pytest.approx(cl.K_hat)

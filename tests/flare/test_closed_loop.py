@@ -10,7 +10,8 @@ import pytest
 from groundeffect.config import AircraftParameters
 from groundeffect.derivatives.table import DerivativeSet
 from groundeffect.errors import InputError
-from groundeffect.flare.closed_loop import (FlareController, build_closed_loop,
+from groundeffect.flare.law import FlareLaw
+from groundeffect.flare.closed_loop import (build_closed_loop,
                                             closed_loop_polynomial, height_stabilising_gain)
 
 
@@ -30,7 +31,7 @@ def test_table_B2_closed_form_equals_the_sympy_derivation(derivation):
                           Cm_alpha=rng.uniform(-3, -0.3), Cm_z=rng.normal(0, 0.05),
                           Cm_alphadot=rng.uniform(-6, 0), Cm_q=rng.uniform(-20, -2),
                           CL_0=CL0, CD_0=rng.uniform(0.02, 0.3))
-        ctl = FlareController(V_R=rng.uniform(0, 0.1), T_v=rng.uniform(0, 4))
+        ctl = FlareLaw(V_R=rng.uniform(0, 0.1), T_v=rng.uniform(0, 4))
         v0 = 1 / math.sqrt(CL0)
         vals = {S[n]: getattr(d, n) for n in ("CL_alpha", "CL_z", "CD_alpha", "CD_z",
                                                "Cm_alpha", "Cm_z", "Cm_alphadot", "Cm_q",
@@ -48,7 +49,7 @@ def test_table_B2_closed_form_equals_the_sympy_derivation(derivation):
 def test_closed_loop_roots_three_ways(paper_aircraft, z, V_R):
     """Roots of the closed-form quartic = eig of the closed-loop matrix = control.feedback."""
     cl = build_closed_loop(paper_aircraft.derivatives.at(z), paper_aircraft.parameters,
-                           FlareController(V_R=V_R, T_v=2.0))
+                           FlareLaw(V_R=V_R, T_v=2.0))
     eig = np.sort_complex(cl.eigenvalues())
     roots = np.sort_complex(np.roots(cl.characteristic_polynomial()))
     poles = np.sort_complex(cl.to_state_space().poles())
@@ -64,8 +65,8 @@ def test_K_hat_is_the_dimensional_pitch_acceleration(paper_aircraft):
     p = paper_aircraft.parameters
     d = paper_aircraft.derivatives.at(2.0)
     V_R, T_v = 0.03, 2.0
-    cl = build_closed_loop(d, p, FlareController(V_R, T_v))
-    cl0 = build_closed_loop(d, p, FlareController(0.0, T_v))
+    cl = build_closed_loop(d, p, FlareLaw(V_R, T_v))
+    cl0 = build_closed_loop(d, p, FlareLaw(0.0, T_v))
     dq_row = np.array(cl.A[2]) - np.array(cl0.A[2])        # change of dq_hat' per state
     S = 123.0
     m = p.wing_loading * S / p.g
@@ -94,23 +95,14 @@ def test_height_stabilising_gain_is_where_a_real_root_crosses_zero(paper_aircraf
     V = height_stabilising_gain(d, p)
     assert V > 0
     for V_R, sign in ((V * 0.99, 1), (V * 1.01, -1)):
-        lam = build_closed_loop(d, p, FlareController(V_R, 2.0)).eigenvalues()
+        lam = build_closed_loop(d, p, FlareLaw(V_R, 2.0)).eigenvalues()
         real = lam[np.abs(lam.imag) < 1e-12]
         small = real[np.argmin(np.abs(real))]
         assert np.sign(small.real) == sign
     # without the controller, E_R = v0^4 mu^2 l_y^2 C_malpha HS
-    E_R = closed_loop_polynomial(d, p, FlareController(0.0, 2.0))[-1]
+    E_R = closed_loop_polynomial(d, p, FlareLaw(0.0, 2.0))[-1]
     assert E_R == pytest.approx(p.mu ** 2 * p.l_y ** 2 * d.Cm_alpha * d.HS / p.CL_0 ** 2,
                                 rel=1e-12)
-
-
-@pytest.mark.parametrize("V_R,T_v,match", [(-0.01, 2.0, "V_R = -0.01"),
-                                           (float("nan"), 2.0, "V_R"),
-                                           (0.02, float("inf"), "T_v"),
-                                           (0.02, -1.0, "T_v = -1")])
-def test_bad_controller(V_R, T_v, match):
-    with pytest.raises(InputError, match=match):
-        FlareController(V_R=V_R, T_v=T_v)
 
 
 @pytest.mark.parametrize("V_R,T_v", [(1e308, 2.0), (0.03, 1e308)])
@@ -119,4 +111,4 @@ def test_overflowing_gain_is_an_input_error(paper_aircraft, V_R, T_v):
     instead of handing NaN to eigvals (the CLI exited 1 with a LinAlgError before)."""
     with pytest.raises(InputError, match="overflows"):
         build_closed_loop(paper_aircraft.derivatives.at(1.0), paper_aircraft.parameters,
-                          FlareController(V_R, T_v))
+                          FlareLaw(V_R, T_v))

@@ -7,7 +7,8 @@ import pytest
 
 from groundeffect.dynamics.modes import identify_modes, mode_by_name
 from groundeffect.errors import InputError
-from groundeffect.flare.closed_loop import (FlareController, build_closed_loop,
+from groundeffect.flare.law import FlareLaw
+from groundeffect.flare.closed_loop import (build_closed_loop,
                                             height_stabilising_gain)
 from groundeffect.flare.root_locus import (P_unstable_below_z, closed_loop_modes,
                                            root_locus_gain, root_locus_height)
@@ -78,8 +79,8 @@ def test_thresholds_separate_the_states_they_name(paper_aircraft, gain_loci):
         d = paper_aircraft.derivatives.at(z)
         assert locus.thresholds
         for th in locus.thresholds:
-            lo = closed_loop_modes(d, p, FlareController(th.value * (1 - 1e-5), 2.0))
-            hi = closed_loop_modes(d, p, FlareController(th.value * (1 + 1e-5), 2.0))
+            lo = closed_loop_modes(d, p, FlareLaw(th.value * (1 - 1e-5), 2.0))
+            hi = closed_loop_modes(d, p, FlareLaw(th.value * (1 + 1e-5), 2.0))
             m_lo, m_hi = mode_by_name(lo, th.mode), mode_by_name(hi, th.mode)
             if th.kind == "stability":
                 assert m_lo.stable != m_hi.stable
@@ -129,12 +130,12 @@ def test_paper_claims_z1(gain_loci):
 def test_closed_loop_modes_match_the_locus_end(paper_aircraft, gain_loci):
     L = gain_loci[1.0]
     modes = closed_loop_modes(paper_aircraft.derivatives.at(1.0), paper_aircraft.parameters,
-                              FlareController(0.08, 2.0))
+                              FlareLaw(0.08, 2.0))
     for m in modes:
         np.testing.assert_allclose(np.sort_complex(np.array(m.eigenvalues)),
                                    np.sort_complex(L.branch(m.name)[-1]), rtol=1e-9)
     lam = build_closed_loop(paper_aircraft.derivatives.at(1.0), paper_aircraft.parameters,
-                            FlareController(0.08, 2.0)).eigenvalues()
+                            FlareLaw(0.08, 2.0)).eigenvalues()
     np.testing.assert_allclose(np.sort_complex(lam),
                                np.sort_complex(np.concatenate([m.eigenvalues for m in modes])),
                                rtol=1e-12)
@@ -191,5 +192,5 @@ def test_labels_never_jump_along_the_gain_locus(paper_aircraft, gain_loci, z):
     locus = gain_loci[z]
     d = paper_aircraft.derivatives.at(z)
     for V_R, roots in zip(locus.parameter[::8], locus.roots[::8]):
-        _same_roots(closed_loop_modes(d, paper_aircraft.parameters, FlareController(V_R, 2.0)),
+        _same_roots(closed_loop_modes(d, paper_aircraft.parameters, FlareLaw(V_R, 2.0)),
                     roots, locus.labels)

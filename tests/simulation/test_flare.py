@@ -96,12 +96,12 @@ def test_small_perturbation_closed_loop_follows_linear_closed_loop(paper_aircraf
     """Autothrottle and Eq. 11 at V_R = 0.03, T_v = 2 s about level flight at z = 1: the linear
     closed loop of flare.closed_loop (another engineer's code, state gamma, theta, q_hat, z)
     predicts the nonlinear run to 0.5 % of each state's peak over 20 s."""
-    from groundeffect.flare.closed_loop import FlareController, build_closed_loop
+    from groundeffect.flare.closed_loop import build_closed_loop
 
     p = paper_aircraft.parameters
     V_R, T_v, z = 0.03, 2.0, 1.0
     system, model = _level_system(paper_aircraft, z, FlareLaw(V_R=V_R, T_v=T_v, t_F=1e12), "auto")
-    A4 = build_closed_loop(model.derivatives_at(z), p, FlareController(V_R=V_R, T_v=T_v)).A
+    A4 = build_closed_loop(model.derivatives_at(z), p, FlareLaw(V_R=V_R, T_v=T_v)).A
     A = np.zeros((5, 5))  # embed with dv = 0 (the autothrottle holds the speed)
     A[1:, 1:] = A4
     e = _max_rel_error(system, A, np.array([0, 1e-5, 0, 0, 1e-5]), 20.0)

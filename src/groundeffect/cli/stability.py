@@ -18,7 +18,8 @@ from groundeffect.dynamics.linear import (POLYNOMIAL_VARIANTS, characteristic_po
                                           polynomial_roots)
 from groundeffect.dynamics.modes import identify_modes
 from groundeffect.errors import InputError
-from groundeffect.flare.closed_loop import FlareController, build_closed_loop
+from groundeffect.flare.closed_loop import build_closed_loop
+from groundeffect.flare.law import FlareLaw
 from groundeffect.flare.root_locus import (P_unstable_below_z, closed_loop_modes,
                                            root_locus_gain, root_locus_height)
 from groundeffect.validation import require_finite, require_positive
@@ -129,7 +130,7 @@ def modes_command(
         if variant != "equations":
             raise InputError("--variant applies to the open loop; the closed loop (Table B2) "
                              "has one form: drop --variant or --controller")
-        ctl = FlareController(V_R=gain, T_v=Tv)
+        ctl = FlareLaw(V_R=gain, T_v=Tv)
         cl = build_closed_loop(d, p, ctl)
         coeffs = cl.characteristic_polynomial()
         modes = closed_loop_modes(d, p, ctl)
@@ -258,7 +259,7 @@ def rootlocus_gain_command(
 ) -> None:
     """Closed-loop roots as V_R goes from 0 to --gain-max at T_v; thresholds root-found."""
     aircraft, d = _derivative_set(config, height, None, source)
-    FlareController(V_R=gain_max, T_v=Tv)  # checks sign and finiteness with a clear message
+    FlareLaw(V_R=gain_max, T_v=Tv)  # checks sign and finiteness with a clear message
     locus = root_locus_gain(d, aircraft.parameters, T_v=Tv, V_R_max=gain_max, n=points)
     files = []
     out_dir = _out_dir(out)

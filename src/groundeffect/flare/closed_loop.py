@@ -1,21 +1,25 @@
-"""Flare-controller closed loop: ideal autothrottle and the two-term law (Eqs. 11, B2-B5).
+"""Flare-law closed loop: ideal autothrottle and a flare law (Eqs. 11, B2-B5).
 
 Modelling choice (the paper says only that the controller "commands pitching angular
-accelerations"): the elevator supplies the commanded angular acceleration
+accelerations"): the elevator supplies the commanded angular acceleration theta_ddot_R
+[rad/s^2] *in addition to* the aerodynamic pitching moment of Eq. A3, i.e. it is a
+pitching-moment increment delta_Cm = theta_ddot_R i_y^2 / (q_dyn S c_bar / m). The ideal
+autothrottle holds v_hat = v0 (Eq. B2), so the speed equation A1 drops out and the state is
+``x = [dgamma, dtheta, dq_hat, dz]`` (per tau). Any flare law
+(:class:`~groundeffect.flare.law.FlareControlLaw`) linearises about level flight at one height to
+its gains there (:meth:`gains_at`); with dH = c_bar dz, dH_dot = c_bar dz'/t_n = c_bar mu v0
+dgamma / t_n, dtheta and q = dq_hat / t_n, and u = dq_hat' = t_n^2 theta_ddot_R, the loop is
+u = -K x with the row (:func:`law_gain_row`)::
 
-    theta_ddot_R = -V_R (dH + T_v dH_dot)        [rad/s^2],  V_R [rad/s^2/m], T_v [s]
+    K = t_n^2 [k_Hdot c_bar mu v0 / t_n,  k_theta,  k_q / t_n,  k_H c_bar].
 
-*in addition to* the aerodynamic pitching moment of Eq. A3, i.e. it is a pitching-moment
-increment delta_Cm = theta_ddot_R i_y^2 / (q_dyn S c_bar / m). The ideal autothrottle holds
-v_hat = v0 (Eq. B2), so the speed equation A1 drops out and the state is
-``[dgamma, dtheta, dq_hat, dz]`` (per tau). In tau units, with dH = c_bar dz and
-dH_dot = c_bar dz' / t_n, the law reads
+The paper's two-term law (k_H = V_R, k_Hdot = V_R T_v) gives K = K_tau [tau_v mu v0, 0, 0, 1],
+K_tau = K_hat v0^2 l_y^2 = V_R c_bar t_n^2, with
 
-    dq_hat' += -K_hat v0^2 l_y^2 (dz + tau_v dz'),     dz' = mu v0 dgamma,
     K_hat = V_R mu c_bar^2 / (g v0^2 l_y^2)   (Eq. B5),   tau_v = T_v / t_n,
 
 which is Eq. B5 *with* mu = 2W/(rho S g c_bar) (= v_n^2/(g c_bar) = t_n^2 g / c_bar): with the
-printed nomenclature's mu = W/(rho S g c_bar) the formula would give half the gain. The
+printed nomenclature's mu = W/(rho S g c_bar) the formula would give half the gain. Its
 characteristic polynomial (Eq. B4, our Table B2, derived in
 ``tools/derive_characteristic_polynomials.py``)::
 
@@ -42,117 +46,120 @@ from groundeffect.config.aircraft import AircraftParameters
 from groundeffect.derivatives.table import DerivativeSet
 from groundeffect.dynamics.linear import LinearSystemAtHeight, build_linear_model
 from groundeffect.errors import InputError
+from groundeffect.flare.law import FlareControlLaw, FlareLaw
 from groundeffect.validation import require_finite
 
 #: State of the closed loop (the speed is held by the autothrottle).
 CLOSED_LOOP_STATE_NAMES: tuple[str, ...] = ("gamma", "theta", "q_hat", "z")
 
-
-@dataclass(frozen=True)
-class FlareController:
-    """The two-term law theta_ddot_R = -V_R (dH + T_v dH_dot).
-
-    V_R: gain [rad/s^2/m] (>= 0). T_v: time constant [s] (>= 0).
-    """
-
-    V_R: float
-    T_v: float
-
-    def __post_init__(self) -> None:
-        for name, value, unit in (("V_R", self.V_R, "rad/s^2/m"), ("T_v", self.T_v, "s")):
-            try:
-                v = float(value)
-            except (TypeError, ValueError):
-                raise InputError(f"controller {name} must be a number, got {value!r}") from None
-            if not math.isfinite(v):
-                raise InputError(f"controller {name} = {value!r} [{unit}] must be finite; give "
-                                 "a number")
-            if v < 0:
-                raise InputError(f"controller {name} = {v:g} {unit} must be >= 0; a negative "
-                                 "value reverses the feedback")
-
-    def K_hat(self, parameters: AircraftParameters, v_hat_0: float) -> float:
-        """Nondimensional gain of Eq. B5, K_hat = V_R mu c_bar^2 / (g v0^2 l_y^2) [-]."""
-        p = parameters
-        return self.V_R * p.mu * p.c_bar ** 2 / (p.g * v_hat_0 ** 2 * p.l_y ** 2)
-
-    def tau_v(self, parameters: AircraftParameters) -> float:
-        """tau_v = T_v / t_n [-]."""
-        return self.T_v / parameters.t_n
+#: The paper's two-term law under the name the closed loop used to give it; one type
+#: (:class:`~groundeffect.flare.law.FlareLaw`). Kept only while ``pipeline.py`` imports it.
+FlareController = FlareLaw
 
 
 @dataclass(frozen=True)
 class ClosedLoopModel(LinearSystemAtHeight):
     """Linear closed loop at one height (state :data:`CLOSED_LOOP_STATE_NAMES`, per tau).
 
-    A: 4x4 closed-loop matrix. plant_A, plant_B, plant_C: the open loop with the autothrottle,
-    input u = commanded dq_hat' (pitch acceleration in tau units), output
-    y = dz + tau_v dz'; the loop is u = -K_tau y with K_tau = K_hat v0^2 l_y^2 = V_R c_bar t_n^2.
+    A: 4x4 closed-loop matrix, A = plant_A - plant_B K. plant_A, plant_B: the open loop with the
+    autothrottle, input u = commanded dq_hat' (pitch acceleration in tau units). K: 1x4 gain
+    row of the law at this height (:func:`law_gain_row`). controller: the law.
     """
 
     A: np.ndarray
     plant_A: np.ndarray
     plant_B: np.ndarray
-    plant_C: np.ndarray
-    K_tau: float
-    K_hat: float
-    tau_v: float
-    controller: FlareController
+    K: np.ndarray
+    controller: FlareControlLaw
     derivatives: DerivativeSet
     parameters: AircraftParameters
     v_hat_0: float
 
+    @property
+    def K_hat(self) -> float:
+        """Eq. B5's K_hat of the paper's law [-] (NaN for other laws)."""
+        if isinstance(self.controller, FlareLaw):
+            return self.controller.K_hat(self.parameters, self.v_hat_0)
+        return float("nan")
+
+    @property
+    def tau_v(self) -> float:
+        """tau_v = T_v / t_n of the paper's law [-] (NaN for other laws)."""
+        if isinstance(self.controller, FlareLaw):
+            return self.controller.tau_v(self.parameters)
+        return float("nan")
+
     def characteristic_polynomial(self) -> np.ndarray:
-        """[A_R, B_R, C_R, D_R, E_R] of Eq. B4 (closed form, Table B2), per tau."""
-        return closed_loop_polynomial(self.derivatives, self.parameters, self.controller)
+        """[A_R, B_R, C_R, D_R, E_R], per tau: Eq. B4's closed form (Table B2) for the paper's
+        law, det(sI - A) for the others."""
+        if isinstance(self.controller, FlareLaw):
+            return closed_loop_polynomial(self.derivatives, self.parameters, self.controller)
+        return np.real(np.poly(self.A))
 
     def plant_state_space(self):
-        """The open loop as ``control.StateSpace`` (time unit tau), input u, output y."""
+        """The open loop as ``control.StateSpace`` (time unit tau), input u, the state as
+        output."""
         import control
 
-        return control.ss(self.plant_A, self.plant_B, self.plant_C, np.zeros((1, 1)),
+        return control.ss(self.plant_A, self.plant_B, np.eye(4), np.zeros((4, 1)),
                           states=list(CLOSED_LOOP_STATE_NAMES), inputs=["q_hat_dot_cmd"],
-                          outputs=["dz_plus_tau_v_dz_dot"])
+                          outputs=list(CLOSED_LOOP_STATE_NAMES))
 
     def to_state_space(self):
-        """The closed loop as ``control.StateSpace`` through ``control.feedback``."""
+        """The closed loop as ``control.StateSpace`` through ``control.feedback`` (u = -K x)."""
         import control
 
-        return control.feedback(self.plant_state_space(), self.K_tau, sign=-1)
+        return control.feedback(self.plant_state_space(), np.asarray(self.K), sign=-1)
+
+
+def autothrottle_plant(derivatives: DerivativeSet,
+                       parameters: AircraftParameters) -> tuple[np.ndarray, np.ndarray, float]:
+    """(A4, B4, v0): the linear model of dynamics/linear.py with the speed held (rows and
+    columns of dv dropped), input u = dq_hat' [per tau^2], and the trim speed v0 = v_hat_0."""
+    open_loop = build_linear_model(derivatives, parameters)
+    keep = [1, 2, 3, 4]                       # drop dv (autothrottle)
+    A4 = np.array(open_loop.A)[np.ix_(keep, keep)]
+    B = np.zeros((4, 1))
+    B[2, 0] = 1.0
+    return A4, B, open_loop.v_hat_0
+
+
+def law_gain_row(law: FlareControlLaw, derivatives: DerivativeSet,
+                 parameters: AircraftParameters) -> np.ndarray:
+    """The 1x4 row K (tau units) of u = -K x for ``law`` at the height of ``derivatives``
+    (module docstring)."""
+    p = parameters
+    v0 = 1.0 / math.sqrt(derivatives.CL_0)
+    g = law.gains_at(float(derivatives.z) * p.c_bar)
+    t_n, c = p.t_n, p.c_bar
+    with np.errstate(over="ignore", invalid="ignore"):
+        row = t_n ** 2 * np.array([g.k_H_dot * c * p.mu * v0 / t_n, g.k_theta, g.k_q / t_n,
+                                   g.k_H * c])
+    return row[None, :]
 
 
 def build_closed_loop(derivatives: DerivativeSet, parameters: AircraftParameters,
-                      controller: FlareController) -> ClosedLoopModel:
-    """Closed loop of the linear model with ideal autothrottle and the two-term controller."""
-    if not isinstance(controller, FlareController):
-        raise InputError("controller must be a FlareController(V_R=..., T_v=...)")
-    open_loop = build_linear_model(derivatives, parameters)
-    v0 = open_loop.v_hat_0
-    keep = [1, 2, 3, 4]                       # drop dv (autothrottle)
-    A4 = np.array(open_loop.A)[np.ix_(keep, keep)]
-    mu, l2 = parameters.mu, parameters.l_y ** 2
-    K_hat = controller.K_hat(parameters, v0)
-    tau_v = controller.tau_v(parameters)
-    K_tau = K_hat * v0 ** 2 * l2
-    B = np.zeros((4, 1))
-    B[2, 0] = 1.0
-    C = np.array([[tau_v * mu * v0, 0.0, 0.0, 1.0]])     # dz + tau_v dz', dz' = mu v0 dgamma
+                      controller: FlareControlLaw) -> ClosedLoopModel:
+    """Closed loop of the linear model with ideal autothrottle and a flare law at one height."""
+    if not isinstance(controller, FlareControlLaw):
+        raise InputError("controller must be a flare law, e.g. FlareLaw(V_R=..., T_v=...)")
+    A4, B, v0 = autothrottle_plant(derivatives, parameters)
+    K = law_gain_row(controller, derivatives, parameters)
     with np.errstate(over="ignore", invalid="ignore"):
-        A_cl = A4 - K_tau * B @ C
+        A_cl = A4 - B @ K
     if not np.all(np.isfinite(A_cl)):
-        raise InputError(f"controller V_R = {controller.V_R:g} rad/s^2/m with T_v = "
-                         f"{controller.T_v:g} s overflows the closed-loop matrix (K_hat = "
-                         f"{K_hat:g}, tau_v = {tau_v:g}); give gains of the paper's order, "
-                         "V_R <= 0.1 and T_v of a few seconds")
-    for arr in (A_cl, A4, B, C):
+        raise InputError(f"the {controller.name} law's gains {controller.tunable()} overflows "
+                         f"the closed-loop matrix at z = {derivatives.z:g} (row K = "
+                         f"{K.ravel().tolist()}); give gains of the paper's order, V_R <= 0.1 "
+                         "and T_v of a few seconds")
+    for arr in (A_cl, A4, B, K):
         arr.setflags(write=False)
-    return ClosedLoopModel(A=A_cl, plant_A=A4, plant_B=B, plant_C=C, K_tau=K_tau, K_hat=K_hat,
-                           tau_v=tau_v, controller=controller, derivatives=derivatives,
-                           parameters=parameters, v_hat_0=v0)
+    return ClosedLoopModel(A=A_cl, plant_A=A4, plant_B=B, K=K, controller=controller,
+                           derivatives=derivatives, parameters=parameters, v_hat_0=v0)
 
 
 def closed_loop_polynomial(derivatives: DerivativeSet, parameters: AircraftParameters,
-                           controller: FlareController) -> np.ndarray:
+                           controller: FlareLaw) -> np.ndarray:
     """[A_R, B_R, C_R, D_R, E_R] of Eq. B4 (module docstring), highest power first, per tau."""
     d = derivatives
     require_finite("C_L0", d.CL_0)

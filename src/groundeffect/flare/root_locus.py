@@ -23,7 +23,8 @@ from groundeffect.dynamics.linear import POLYNOMIAL_VARIANTS, build_linear_model
 from groundeffect.dynamics.modes import (MODE_NAMES, continue_roots, identify_modes,
                                          modes_from_roots, reference_labels, track_roots)
 from groundeffect.errors import InputError, SolverError
-from groundeffect.flare.closed_loop import FlareController, build_closed_loop
+from groundeffect.flare.closed_loop import build_closed_loop
+from groundeffect.flare.law import FlareLaw
 from groundeffect.validation import require_finite
 
 #: Mode names of the closed loop (the speed mode is removed by the autothrottle).
@@ -264,7 +265,7 @@ def root_locus_gain(derivatives: DerivativeSet, parameters: AircraftParameters, 
     fastest pair is alpha and the two slow roots (flight path and height, 0 and 0 in free air)
     are the P branch.
     """
-    FlareController(V_R=V_R_max, T_v=T_v)  # validates
+    FlareLaw(V_R=V_R_max, T_v=T_v)  # validates
     if V_R_max <= 0:
         raise InputError(f"V_R_max = {V_R_max:g} rad/s^2/m must be > 0")
     _check_points(n)
@@ -287,7 +288,7 @@ def _zero_gain_start(derivatives: DerivativeSet, parameters: AircraftParameters,
     the two slow roots, flight path and height, both 0, are the P branch) to the set asked for.
     """
     def roots_at(d: DerivativeSet, V_R: float) -> np.ndarray:
-        return np.linalg.eigvals(build_closed_loop(d, parameters, FlareController(V_R, T_v)).A)
+        return np.linalg.eigvals(build_closed_loop(d, parameters, FlareLaw(V_R, T_v)).A)
 
     def roots_of_s(s: float) -> np.ndarray:
         d = derivatives.replace(CL_z=s * derivatives.CL_z, CD_z=s * derivatives.CD_z,
@@ -304,7 +305,7 @@ def _zero_gain_start(derivatives: DerivativeSet, parameters: AircraftParameters,
 
 
 def closed_loop_modes(derivatives: DerivativeSet, parameters: AircraftParameters,
-                      controller: FlareController):
+                      controller: FlareLaw):
     """Modes of the closed loop at one gain, labels carried along the gain from V_R = 0."""
     labels, start, roots_of = _zero_gain_start(derivatives, parameters, controller.T_v)
     roots = start

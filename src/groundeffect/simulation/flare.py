@@ -5,7 +5,8 @@ Modelling, stated once:
 - Equations: :func:`groundeffect.dynamics.equations.longitudinal_rates` in tau = t/t_n, plus the
   horizontal distance d(X/c_bar)/dtau = mu v_hat cos(gamma). Coefficients from a
   :class:`~groundeffect.dynamics.coefficients.TableCoefficientModel`.
-- Controller: the commanded pitch acceleration theta_ddot_R of Eq. 11 [rad/s^2] is added to the
+- Controller: the commanded pitch acceleration theta_ddot_R [rad/s^2] of the flare law (Eq. 11
+  by default; any :class:`~groundeffect.flare.law.FlareControlLaw`) is added to the
   pitch equation, d^2 theta/dt^2 = mu l_y^2 (C_m + dC_m,e) v_hat^2 / t_n^2 + theta_ddot_R; it is
   passed to Eqs. A1-A4 as the increment theta_ddot_R t_n^2 / (mu l_y^2 v_hat^2). This is the
   same modelling as the linear closed loop: an ideal pitch-acceleration actuator.
@@ -34,8 +35,8 @@ from groundeffect.config.aircraft import AircraftParameters
 from groundeffect.dynamics.coefficients import TableCoefficientModel
 from groundeffect.dynamics.equations import horizontal_rate, longitudinal_rates
 from groundeffect.errors import InputError
-from groundeffect.flare.law import (FlareLaw, ideal_height, ideal_height_rate,
-                                    tangent_entry_height)
+from groundeffect.flare.law import (FlareControlLaw, FlareLaw, FlareState, ideal_height,
+                                    ideal_height_rate, tangent_entry_height)
 from groundeffect.simulation.ideal import IdealFlare, TouchdownValues, ideal_flare
 from groundeffect.validation import require_in_range, require_positive
 
@@ -53,7 +54,8 @@ class FlareInputs:
 
     parameters: the aircraft's parameters (mass, size, mu, l_y, C_L0 and v_hat_0).
     model: height-dependent coefficients (with or without ground effect).
-    law: the flare controller's gains and t_F.
+    law: the flare law (any :class:`~groundeffect.flare.law.FlareControlLaw`; default the
+    paper's two-term law) and so t_F.
     glide_angle: descent angle of the entry glide [rad], positive down, in (0, 30 deg].
     entry_height: H at the flare entry [m]; None = tangent height t_F V0 sin(glide_angle).
     touchdown_height: H of the wing at touchdown [m] (the paper: 3 m).
@@ -65,7 +67,7 @@ class FlareInputs:
 
     parameters: AircraftParameters
     model: TableCoefficientModel
-    law: FlareLaw = field(default_factory=FlareLaw)
+    law: FlareControlLaw = field(default_factory=FlareLaw)
     glide_angle: float = math.radians(3.0)
     entry_height: float | None = None
     touchdown_height: float = 3.0
@@ -82,8 +84,9 @@ class FlareInputs:
         if not isinstance(self.model, TableCoefficientModel):
             raise InputError("model must be a TableCoefficientModel "
                              "(build_coefficient_model(table, ground_effect=...))")
-        if not isinstance(self.law, FlareLaw):
-            raise InputError("law must be a FlareLaw (FlareLaw(V_R=..., T_v=...))")
+        if not isinstance(self.law, FlareControlLaw):
+            raise InputError("law must be a flare law (FlareLaw(V_R=..., T_v=...) or another "
+                             "law of groundeffect.flare.laws)")
         require_in_range("glide angle", self.glide_angle, 0.0, math.radians(30.0), unit="rad",
                          fix="give a descent angle (positive down) above 0 and at most 30 deg")
         if self.glide_angle <= 0.0:
@@ -237,11 +240,13 @@ class FlareSystem:
 
     def outputs(self, tau: float, y) -> tuple[float, float]:
         p, inp = self.inputs.parameters, self.inputs
-        v_hat, gamma, theta = float(y[0]), float(y[1]), float(y[2])
+        v_hat, gamma, theta, q_hat = float(y[0]), float(y[1]), float(y[2]), float(y[3])
         z = float(y[4])
-        t = tau * p.t_n
-        H_dot = v_hat * p.v_n * math.sin(gamma)
-        theta_ddot_R = inp.law.commanded_pitch_acceleration(t, z * p.c_bar, H_dot, H0=self.H0)
+        t_n = p.t_n
+        V = v_hat * p.v_n
+        state = FlareState(t=tau * t_n, H=z * p.c_bar, H_dot=V * math.sin(gamma), theta=theta,
+                           q=q_hat / t_n, gamma=gamma, alpha=theta - gamma, V=V)
+        theta_ddot_R = inp.law.pitch_acceleration(state, H0=self.H0)
         if inp.throttle == "auto":
             _, CD = inp.model.lift_drag(theta - gamma, z)
             T_W = CD * v_hat * v_hat + math.sin(gamma)
@@ -350,7 +355,7 @@ def simulate_flare(inputs: FlareInputs, *, entry: EntryTrim | None = None) -> Fl
                            f"{y_ev[4] * c:.3g} m (alpha - alpha_0 = "
                            f"{math.degrees(alpha - inputs.model.trim(y_ev[4]).alpha_0):.2f} deg, "
                            f"limit {math.degrees(inputs.max_alpha_deviation):.1f} deg); "
-                           "reduce the gain V_R or T_v, or the glide angle")
+                           "reduce the law's gains (V_R or T_v), or the glide angle")
             else:
                 message = (f"the aircraft climbed out of the derivative table (z > "
                            f"{inputs.model.z_max:g}, H > {inputs.model.z_max * c:g} m) at t = "
