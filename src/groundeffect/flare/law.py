@@ -6,6 +6,11 @@ Ideal path, time-referenced to the flare entry t = 0 at height H0 [m]::
     H_id(t)     = H0 exp(-t / t_F)          [m]
     H_dot_id(t) = -H_id(t) / t_F            [m/s]   (Eq. 10, H_dot positive up)
 
+and the attitude that flies it at constant speed V0 (:func:`ideal_pitch`): gamma_id =
+asin(H_dot_id / V0); Eq. A2 gives the lift coefficient that turns the path,
+C_L = (v_hat dgamma/dtau + cos gamma) / v_hat^2, a coefficient model the angle of attack that
+gives it, and theta_id = gamma_id + alpha.
+
 A flare law maps the aircraft's state at time t (:class:`FlareState`, SI) to a commanded pitch
 acceleration theta_ddot_R [rad/s^2, nose up], which the simulation and the linear closed loop
 add to the pitch equation (an ideal pitch-acceleration actuator). Every law here is a state
@@ -168,6 +173,21 @@ def ideal_height(t, *, H0: float, t_F: float):
 def ideal_height_rate(t, *, H0: float, t_F: float):
     """H_dot_id(t) = -H_id(t)/t_F [m/s] (positive up, so negative on the way down)."""
     return -ideal_height(t, H0=H0, t_F=t_F) / t_F
+
+
+def ideal_pitch(t, *, H0: float, t_F: float, V0: float, v_hat: float, t_n: float, model,
+                c_bar: float):
+    """Pitch attitude [rad] of an aircraft exactly on the ideal path at time(s) t [s]."""
+    tt = np.atleast_1d(np.asarray(t, dtype=float))
+    H = ideal_height(tt, H0=H0, t_F=t_F)
+    H_dot = -H / t_F
+    H_ddot = H / t_F ** 2
+    gamma = np.arcsin(H_dot / V0)
+    gamma_dot_tau = H_ddot / (V0 * np.cos(gamma)) * t_n
+    CL = (v_hat * gamma_dot_tau + np.cos(gamma)) / v_hat ** 2
+    alpha = np.array([model.alpha_for_lift(float(c), float(h / c_bar)) for c, h in zip(CL, H)])
+    theta = gamma + alpha
+    return float(theta[0]) if np.ndim(t) == 0 else theta
 
 
 def ideal_touchdown_time(*, H0: float, H_touchdown: float, t_F: float) -> float:

@@ -229,22 +229,28 @@ class FlareSystem:
     inputs: FlareInputs
     entry: EntryTrim
     H0: float
+    # (t_n, v_n, c_bar, mu, l_y) once: the parameters' properties rebuild their units per call
+    _k: tuple = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        p = self.inputs.parameters
+        object.__setattr__(self, "_k", (p.t_n, p.v_n, p.c_bar, p.mu, p.l_y))
 
     @property
     def t_n(self) -> float:
-        return self.inputs.parameters.t_n
+        return self._k[0]
 
     @property
     def y0(self) -> np.ndarray:
         return np.append(self.entry.x0, 0.0)
 
     def outputs(self, tau: float, y) -> tuple[float, float]:
-        p, inp = self.inputs.parameters, self.inputs
+        inp = self.inputs
+        t_n, v_n, c_bar = self._k[:3]
         v_hat, gamma, theta, q_hat = float(y[0]), float(y[1]), float(y[2]), float(y[3])
         z = float(y[4])
-        t_n = p.t_n
-        V = v_hat * p.v_n
-        state = FlareState(t=tau * t_n, H=z * p.c_bar, H_dot=V * math.sin(gamma), theta=theta,
+        V = v_hat * v_n
+        state = FlareState(t=tau * t_n, H=z * c_bar, H_dot=V * math.sin(gamma), theta=theta,
                            q=q_hat / t_n, gamma=gamma, alpha=theta - gamma, V=V)
         theta_ddot_R = inp.law.pitch_acceleration(state, H0=self.H0)
         if inp.throttle == "auto":
@@ -255,11 +261,10 @@ class FlareSystem:
         return theta_ddot_R, T_W
 
     def rhs(self, tau: float, y) -> np.ndarray:
-        p = self.inputs.parameters
         theta_ddot_R, T_W = self.outputs(tau, y)
         v_hat = float(y[0])
-        mu, l_y = p.mu, p.l_y
-        dCm = self.entry.delta_Cm + theta_ddot_R * p.t_n ** 2 / (mu * l_y * l_y * v_hat * v_hat)
+        t_n, _, _, mu, l_y = self._k
+        dCm = self.entry.delta_Cm + theta_ddot_R * t_n ** 2 / (mu * l_y * l_y * v_hat * v_hat)
         dx = longitudinal_rates(y[:5], mu=mu, l_y=l_y, model=self.inputs.model,
                                 thrust_over_weight=T_W, delta_Cm=dCm)
         return np.append(dx, horizontal_rate(y[:5], mu=mu))

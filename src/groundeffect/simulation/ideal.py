@@ -17,7 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from groundeffect.flare.law import ideal_height, ideal_height_rate, ideal_touchdown_time
+from groundeffect.flare.law import (ideal_height, ideal_height_rate, ideal_pitch,
+                                    ideal_touchdown_time)
 
 
 @dataclass(frozen=True)
@@ -51,21 +52,6 @@ def ideal_distance(t, *, H0: float, t_F: float, V0: float):
 
     out = primitive(np.asarray(t, dtype=float)) - primitive(np.asarray(0.0))
     return float(out) if np.ndim(out) == 0 else out
-
-
-def ideal_pitch(t, *, H0: float, t_F: float, V0: float, v_hat: float, t_n: float, model,
-                c_bar: float):
-    """Pitch attitude [rad] of an aircraft exactly on the ideal path at time(s) t [s]."""
-    tt = np.atleast_1d(np.asarray(t, dtype=float))
-    H = ideal_height(tt, H0=H0, t_F=t_F)
-    H_dot = -H / t_F
-    H_ddot = H / t_F ** 2
-    gamma = np.arcsin(H_dot / V0)
-    gamma_dot_tau = H_ddot / (V0 * np.cos(gamma)) * t_n
-    CL = (v_hat * gamma_dot_tau + np.cos(gamma)) / v_hat ** 2
-    alpha = np.array([model.alpha_for_lift(float(c), float(h / c_bar)) for c, h in zip(CL, H)])
-    theta = gamma + alpha
-    return float(theta[0]) if np.ndim(t) == 0 else theta
 
 
 def ideal_flare(*, H0: float, H_touchdown: float, t_F: float, V0: float, v_hat: float,
