@@ -29,6 +29,35 @@ def _touchdown_json(td, *, pitch_deg: float) -> dict:
             "sink_rate_m_s": td.sink_rate, "pitch_deg": pitch_deg}
 
 
+def _law_help() -> str:
+    from groundeffect.flare.law import LAW_NAMES
+
+    return "Flare law: " + "; ".join(f"'{k}': {v}" for k, v in LAW_NAMES.items()) + "."
+
+
+def parse_law_params(items: Optional[list[str]]) -> dict[str, float]:
+    """``--law-param NAME=VALUE`` items as a dict of finite numbers."""
+    out: dict[str, float] = {}
+    for item in items or []:
+        name, sep, value = item.partition("=")
+        try:
+            v = float(value) if sep else float("nan")
+        except ValueError:
+            v = float("nan")
+        if not sep or not name.strip() or not math.isfinite(v):
+            raise InputError(f"--law-param {item!r} must be NAME=VALUE with a finite number, "
+                             "e.g. --law-param V_R=0.05")
+        out[name.strip()] = v
+    return out
+
+
+def build_law(name: str, params: dict[str, float], *, parameters, model):
+    """The law ``name`` with ``params`` on its design model (heavy imports inside)."""
+    from groundeffect.flare.laws import make_law
+
+    return make_law(name, parameters=parameters, model=model, **params)
+
+
 def _history_csv(history) -> str:
     header = ",".join(f"{name}_{unit.replace('/', '_per_').replace('^', '')}"
                       if unit != "-" else name for name, unit in history.COLUMNS)
@@ -39,10 +68,15 @@ def _history_csv(history) -> str:
 @app.command("flare")
 def flare_command(
     config: ConfigOption = None,
+    law: Annotated[str, typer.Option("--law", help=_law_help())] = "paper",
+    law_param: Annotated[Optional[list[str]], typer.Option(
+        "--law-param", help="A tunable parameter of the law, NAME=VALUE (repeat), e.g. "
+                            "--law-param k_H=0.4; 'groundeffect tune-flare --law NAME --json' "
+                            "prints tuned ones.", show_default=False)] = None,
     gain: Annotated[float, typer.Option("--gain", help="Controller gain V_R [rad/s^2 per m] of "
-                                                       "Eq. 11 (>= 0).")] = 0.03,
+                                                       "Eq. 11 (>= 0; the paper law).")] = 0.03,
     Tv: Annotated[float, typer.Option("--Tv", help="Lead time constant T_v [s] of Eq. 11 "
-                                                   "(>= 0).")] = 2.0,
+                                                   "(>= 0; the paper law).")] = 2.0,
     no_ground_effect: Annotated[bool, typer.Option(
         "--no-ground-effect", help="Use the z_max derivatives at every height, height "
                                    "derivatives zero (paper Fig. 8).")] = False,
@@ -67,11 +101,16 @@ def flare_command(
         show_default=False)] = None,
     json: JsonOption = False,
 ) -> None:
-    """Simulate the flare with the two-term controller (Eqs. 10-11, A1-A4) to touchdown."""
+    """Simulate the flare with a flare law (default the paper's two-term controller, Eqs.
+    10-11, A1-A4) to touchdown."""
     from groundeffect.derivatives.sources import derivative_table
     from groundeffect.dynamics.coefficients import build_coefficient_model
-    from groundeffect.flare.law import FlareLaw
+    from groundeffect.flare.law import LAW_NAMES
     from groundeffect.simulation.flare import FlareInputs, simulate_flare
+
+    if law not in LAW_NAMES:
+        raise InputError(f"--law {law!r} is unknown; use one of {', '.join(LAW_NAMES)}")
+    params = parse_law_params(law_param)
 
     _check("--gain", gain, low=0.0, strict=False, unit=" rad/s^2/m", example="0.03")
     _check("--Tv", Tv, low=0.0, strict=False, unit=" s", example="2")
@@ -87,8 +126,11 @@ def flare_command(
     aircraft = load_config(config)
     table, _ = derivative_table(aircraft, source=source)
     model = build_coefficient_model(table, ground_effect=not no_ground_effect)
+    if law == "paper":
+        params = {"V_R": gain, "T_v": Tv, **params}
+    flare_law = build_law(law, params, parameters=aircraft.parameters, model=model)
     inputs = FlareInputs(parameters=aircraft.parameters, model=model,
-                         law=FlareLaw(V_R=gain, T_v=Tv), glide_angle=math.radians(glide_deg),
+                         law=flare_law, glide_angle=math.radians(glide_deg),
                          entry_height=entry_height, touchdown_height=touchdown_height,
                          throttle="constant" if constant_thrust else "auto", t_max=t_max)
     result = simulate_flare(inputs)
@@ -117,14 +159,20 @@ def flare_command(
         emit_json({**_touchdown_json(td, pitch_deg=math.degrees(td.pitch)),
                    "ideal": _touchdown_json(ideal, pitch_deg=math.degrees(ideal.pitch)),
                    "status": result.status, "message": result.message,
-                   "gain": gain, "Tv": Tv, "ground_effect": not no_ground_effect,
+                   "law": law, "law_parameters": flare_law.tunable(),
+                   "gain": gain if law == "paper" else None,
+                   "Tv": Tv if law == "paper" else None, "ground_effect": not no_ground_effect,
                    "glide_deg": glide_deg, "entry_height_m": inputs.H0,
                    "touchdown_height_m": touchdown_height, "throttle": inputs.throttle,
                    "files": files})
         return
+    if law == "paper":
+        law_text = f"V_R = {flare_law.V_R:g} rad/s^2/m, T_v = {flare_law.T_v:g} s"
+    else:
+        law_text = f"{law} law (" + ", ".join(f"{k} = {v:.4g}"
+                                              for k, v in flare_law.tunable().items()) + ")"
     typer.echo(f"flare {'with' if model.ground_effect else 'without'} ground effect, "
-               f"V_R = {gain:g} rad/s^2/m, T_v = {Tv:g} s, entry H0 = {inputs.H0:.2f} m on a "
-               f"{glide_deg:g} deg glide")
+               f"{law_text}, entry H0 = {inputs.H0:.2f} m on a {glide_deg:g} deg glide")
     typer.echo(f"status: {result.status}: {result.message}")
     typer.echo(f"{'':12s}{'time [s]':>10s}{'distance [m]':>14s}{'V_S [m/s]':>11s}"
                f"{'pitch [deg]':>13s}")

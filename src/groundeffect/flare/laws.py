@@ -30,7 +30,7 @@ from scipy.interpolate import CubicSpline
 from groundeffect.config.aircraft import AircraftParameters
 from groundeffect.dynamics.coefficients import TableCoefficientModel
 from groundeffect.errors import InputError
-from groundeffect.flare.law import (T_F_PAPER, FeedbackGains, FlareControlLaw, FlareLaw,
+from groundeffect.flare.law import (LAW_NAMES, T_F_PAPER, FeedbackGains, FlareControlLaw, FlareLaw,
                                     FlareState, check_gain, ideal_height, ideal_height_rate,
                                     ideal_pitch)
 from groundeffect.validation import require_positive
@@ -356,15 +356,6 @@ def design_lqr_law(reference: PathReference, *, H_scale: float = 0.5, H_dot_scal
 
 
 # ----------------------------------------------------------------------------- registry
-#: Law names for ``--law``, the paper's first (the default), with one line each.
-LAW_NAMES: dict[str, str] = {
-    "paper": "the paper's two-term law, -V_R (dH + T_v dH_dot) (Eq. 11)",
-    "scheduled": "the two-term law with V_R and T_v scheduled on height (ln H)",
-    "attitude": "height, height-rate, pitch-attitude and pitch-rate feedback + feedforward",
-    "lqr": "LQR state feedback designed on the linear model at 13 heights + feedforward",
-}
-
-
 def make_law(name: str, *, parameters: AircraftParameters, model: TableCoefficientModel,
              t_F: float = T_F_PAPER, **values: float) -> FlareControlLaw:
     """The law ``name`` (:data:`LAW_NAMES`) with its defaults, then ``values`` (its tunable

@@ -21,7 +21,10 @@ def _label(result, label: str | None) -> str:
         return label
     law = result.inputs.law
     ge = "with" if result.inputs.model.ground_effect else "without"
-    return f"controlled, {ge} ground effect, $V_R$ = {law.V_R:g} rad/s²/m, $T_v$ = {law.T_v:g} s"
+    if law.name == "paper":
+        return (f"controlled, {ge} ground effect, $V_R$ = {law.V_R:g} rad/s²/m, "
+                f"$T_v$ = {law.T_v:g} s")
+    return f"{law.name} law, {ge} ground effect"
 
 
 def _td_text(td) -> str:

@@ -1,0 +1,98 @@
+"""Command ``tune-flare``: choose a flare law's gains on the nonlinear simulation."""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Optional
+
+import typer
+
+from groundeffect.cli import app
+from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config
+from groundeffect.cli.flare import _law_help, build_law, parse_law_params
+from groundeffect.errors import InputError
+
+
+def _metrics_json(m) -> dict:
+    return {"glide_deg": math.degrees(m.condition.glide_angle),
+            "entry_height_factor": m.condition.height_factor, "status": m.status,
+            "sink_rate_m_s": m.sink_rate, "sink_rate_error_m_s": m.sink_rate_error,
+            "distance_error_m": m.distance_error, "path_rms_m": m.path_rms,
+            "pitch_error_deg": math.degrees(m.pitch_error),
+            "peak_pitch_rate_deg_s": math.degrees(m.peak_pitch_rate),
+            "effort_rms_rad_s2": m.effort_rms, "cost": m.cost}
+
+
+@app.command("tune-flare")
+def tune_flare_command(
+    config: ConfigOption = None,
+    law: Annotated[str, typer.Option("--law", help=_law_help())] = "paper",
+    law_param: Annotated[Optional[list[str]], typer.Option(
+        "--law-param", help="Start value of a tunable parameter, NAME=VALUE (repeat).",
+        show_default=False)] = None,
+    max_evaluations: Annotated[int, typer.Option(
+        "--max-evaluations", help="Cost evaluations of the optimiser (each: one flare per "
+                                  "tuning entry condition, 9).")] = 40,
+    workers: Annotated[int, typer.Option(
+        "--workers", help="Processes that fly the conditions of one evaluation.")] = 2,
+    no_ground_effect: Annotated[bool, typer.Option(
+        "--no-ground-effect", help="Tune without ground effect (design model and aircraft).")]
+        = False,
+    source: Annotated[Optional[str], typer.Option(
+        "--source", help="Derivative table: 'paper' (the configuration's table) or 'vlm'; "
+                         "default: the file's table if it has one.", show_default=False)] = None,
+    json: JsonOption = False,
+) -> None:
+    """Minimise the flare cost (touchdown sink rate and point, path, touchdown pitch, effort)
+    over 9 entry conditions (glide 2.5-4 deg, entry height 80-120 % of tangent) by Nelder-Mead
+    on the nonlinear simulation; then judge the tuned law on 12 conditions it never saw."""
+    from groundeffect.derivatives.sources import derivative_table
+    from groundeffect.dynamics.coefficients import build_coefficient_model
+    from groundeffect.flare.law import LAW_NAMES
+    from groundeffect.flare.tuner import (VALIDATION_CONDITIONS, FlareCase, evaluate_law,
+                                          mean_cost, tune_law)
+
+    if law not in LAW_NAMES:
+        raise InputError(f"--law {law!r} is unknown; use one of {', '.join(LAW_NAMES)}")
+    if not 1 <= max_evaluations <= 10000:
+        raise InputError(f"--max-evaluations must be between 1 and 10000, got "
+                         f"{max_evaluations}; give e.g. --max-evaluations 40")
+    if not 1 <= workers <= 64:
+        raise InputError(f"--workers must be between 1 and 64, got {workers}; give e.g. "
+                         "--workers 2")
+    params = parse_law_params(law_param)
+    aircraft = load_config(config)
+    table, _ = derivative_table(aircraft, source=source)
+    model = build_coefficient_model(table, ground_effect=not no_ground_effect)
+    start = build_law(law, params, parameters=aircraft.parameters, model=model)
+    case = FlareCase(parameters=aircraft.parameters, model=model)
+    result = tune_law(start, case, max_evaluations=max_evaluations, workers=workers)
+    validation = evaluate_law(result.law, case, VALIDATION_CONDITIONS)
+    v_cost, v_terms = mean_cost(validation)
+    if json:
+        emit_json({"law": law, "initial_parameters": result.initial_parameters,
+                   "parameters": result.parameters, "initial_cost": result.initial_cost,
+                   "cost": result.cost, "initial_terms": result.initial_terms,
+                   "terms": result.terms, "n_evaluations": result.n_evaluations,
+                   "wall_time_s": result.wall_time_s, "workers": result.workers,
+                   "message": result.message, "ground_effect": not no_ground_effect,
+                   "tuning": [_metrics_json(m) for m in result.metrics],
+                   "validation_cost": v_cost, "validation_terms": v_terms,
+                   "validation": [_metrics_json(m) for m in validation]})
+        return
+    typer.echo(f"tuned the {law} law {'with' if model.ground_effect else 'without'} ground "
+               f"effect: {result.n_evaluations} cost evaluations in {result.wall_time_s:.1f} s "
+               f"({result.workers} worker{'s' if result.workers > 1 else ''}); "
+               f"{result.message}")
+    for name in result.parameters:
+        typer.echo(f"  {name:12s} {result.initial_parameters[name]:12.5g} -> "
+                   f"{result.parameters[name]:.5g}")
+    typer.echo(f"cost {result.initial_cost:.4g} -> {result.cost:.4g}; terms: " + ", ".join(
+        f"{k} {v:.3g}" for k, v in result.terms.items()))
+    typer.echo(f"on 12 entry conditions not used for tuning: cost {v_cost:.4g}")
+    typer.echo(f"{'glide [deg]':>12s}{'H0/H_tan':>10s}{'V_S [m/s]':>11s}{'dx [m]':>9s}"
+               f"{'q_max [deg/s]':>15s}  status")
+    for m in validation:
+        typer.echo(f"{math.degrees(m.condition.glide_angle):12.2f}"
+                   f"{m.condition.height_factor:10.2f}{m.sink_rate:11.3f}"
+                   f"{m.distance_error:9.1f}{math.degrees(m.peak_pitch_rate):15.2f}  {m.status}")
