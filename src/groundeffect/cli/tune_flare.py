@@ -49,7 +49,7 @@ def tune_flare_command(
     from groundeffect.derivatives.sources import derivative_table
     from groundeffect.dynamics.coefficients import build_coefficient_model
     from groundeffect.flare.law import LAW_NAMES
-    from groundeffect.flare.tuner import (VALIDATION_CONDITIONS, FlareCase, evaluate_law,
+    from groundeffect.simulation.tuner import (VALIDATION_CONDITIONS, FlareCase, evaluate_law,
                                           mean_cost, tune_law)
 
     if law not in LAW_NAMES:

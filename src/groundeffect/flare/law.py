@@ -37,7 +37,7 @@ from typing import ClassVar, Protocol, runtime_checkable
 
 import numpy as np
 
-from groundeffect.config.aircraft import AircraftParameters
+from groundeffect.aircraft import AircraftParameters
 from groundeffect.errors import InputError
 from groundeffect.validation import require_finite, require_positive
 

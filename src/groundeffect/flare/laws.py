@@ -27,7 +27,7 @@ from typing import ClassVar
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from groundeffect.config.aircraft import AircraftParameters
+from groundeffect.aircraft import AircraftParameters
 from groundeffect.dynamics.coefficients import TableCoefficientModel
 from groundeffect.errors import InputError
 from groundeffect.flare.law import (LAW_NAMES, T_F_PAPER, FeedbackGains, FlareControlLaw, FlareLaw,

@@ -1,4 +1,5 @@
-"""Tune and judge flare laws on the nonlinear simulation.
+"""Tune and judge flare laws on the nonlinear simulation (it lives beside the simulation, not in
+``flare/``, because it flies it: flare -> simulation -> tuner, no cycle).
 
 Cost of one flare (each term nondimensional, 1 at its stated scale)::
 
@@ -30,11 +31,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from groundeffect.config.aircraft import AircraftParameters
+from groundeffect.aircraft import AircraftParameters
 from groundeffect.derivatives.table import DerivativeTable
 from groundeffect.dynamics.coefficients import TableCoefficientModel
 from groundeffect.errors import InputError
 from groundeffect.flare.law import FlareControlLaw, tangent_entry_height
+from groundeffect.simulation.flare import FlareInputs, simulate_flare
 from groundeffect.validation import require_positive
 
 #: Cost of an entry condition on which the law does not touch down.
@@ -158,8 +160,6 @@ class FlareCase:
 
 def simulate_condition(law: FlareControlLaw, case: FlareCase, condition: EntryCondition):
     """The flare of ``law`` from ``condition`` (a FlareResult)."""
-    from groundeffect.simulation.flare import FlareInputs, simulate_flare
-
     p = case.parameters
     H0 = condition.height_factor * tangent_entry_height(V0=p.V_0,
                                                         glide_angle=condition.glide_angle,
