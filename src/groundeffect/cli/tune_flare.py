@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
@@ -96,3 +97,72 @@ def tune_flare_command(
         typer.echo(f"{math.degrees(m.condition.glide_angle):12.2f}"
                    f"{m.condition.height_factor:10.2f}{m.sink_rate:11.3f}"
                    f"{m.distance_error:9.1f}{math.degrees(m.peak_pitch_rate):15.2f}  {m.status}")
+
+
+@app.command("flare-laws")
+def flare_laws_command(
+    config: ConfigOption = None,
+    source: Annotated[Optional[str], typer.Option(
+        "--source", help="Derivative table: 'paper' (the configuration's table) or 'vlm'; "
+                         "default: the file's table if it has one.", show_default=False)] = None,
+    out: Annotated[Optional[Path], typer.Option(
+        "--out", help="Folder for flare_laws.md (the table) and the figures "
+                      "flare_laws_{paths,touchdown,roots}.png/.svg.", show_default=False)] = None,
+    json: JsonOption = False,
+) -> None:
+    """Compare the flare laws (the paper's at V_R = 0.03, 0.08 and tuned; the tuned scheduled,
+    attitude and LQR laws): touchdown vs glide 2.5-4 deg with and without ground effect, on
+    unseen entries, with the height derivatives x0.8 and x1.2, and closed-loop roots vs
+    height."""
+    from groundeffect.derivatives.sources import derivative_table
+    from groundeffect.simulation.law_comparison import flare_law_comparison, summary_of
+
+    out_dir = checked_out_dir(out)
+    aircraft = load_config(config)
+    table, _ = derivative_table(aircraft, source=source)
+    rows = flare_law_comparison(aircraft.parameters, table)
+    summaries = [summary_of(r) for r in rows]
+    files: list[str] = []
+    if out_dir is not None:
+        files = write_comparison(rows, summaries, out_dir)
+    if json:
+        emit_json({"laws": summaries, "files": files})
+        return
+    from groundeffect.report.figures_flare_laws import flare_law_table
+
+    typer.echo(flare_law_table(summaries), nl=False)
+    for f in files:
+        typer.echo(f"wrote {f}")
+
+
+def checked_out_dir(out: Optional[Path]) -> Optional[Path]:
+    """The --out folder, created before the work (an InputError if it cannot be)."""
+    if out is None:
+        return None
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"--out {out}: cannot create the folder ({exc.strerror}); choose "
+                         "another path") from None
+    return out
+
+
+def write_comparison(rows, summaries, out_dir: Path) -> list[str]:
+    """flare_laws.md and the three figures (png and svg) in ``out_dir``."""
+    import matplotlib.pyplot as plt
+
+    from groundeffect.files import write_text
+    from groundeffect.report.figures_flare import save_png_svg
+    from groundeffect.report.figures_flare_laws import (flare_law_table, plot_flare_law_paths,
+                                                        plot_roots_vs_height,
+                                                        plot_touchdown_vs_glide)
+
+    files = [str(write_text(out_dir / "flare_laws.md", flare_law_table(summaries)))]
+    for stem, plot in (("paths", plot_flare_law_paths), ("touchdown", plot_touchdown_vs_glide),
+                       ("roots", plot_roots_vs_height)):
+        fig = plot(rows)
+        try:
+            files += [str(f) for f in save_png_svg(fig, out_dir / f"flare_laws_{stem}")]
+        finally:
+            plt.close(fig)
+    return files

@@ -132,13 +132,14 @@ class ScheduledFlareLaw:
     linear in ln H between their values at H_low and H_high [m] and held outside.
 
     V_R_low, T_v_low: the gains at H_low (near touchdown); V_R_high, T_v_high: at H_high (near
-    the entry). t_F: the ideal path's time constant [s].
+    the entry). t_F: the ideal path's time constant [s]. The defaults are the tuner's
+    (``groundeffect tune-flare --law scheduled``, docs/flare_laws.md).
     """
 
-    V_R_high: float = 0.03
-    T_v_high: float = 2.0
-    V_R_low: float = 0.03
-    T_v_low: float = 2.0
+    V_R_high: float = 0.0122
+    T_v_high: float = 2.40
+    V_R_low: float = 0.0784
+    T_v_low: float = 1.08
     H_high: float = 20.0
     H_low: float = 3.0
     t_F: float = T_F_PAPER
@@ -190,14 +191,15 @@ class AttitudeFlareLaw:
 
     k_H [rad/s^2 per m], k_H_dot [rad/s^2 per m/s], k_theta [1/s^2], k_q [1/s]: constant gains
     (>= 0). reference: the attitude reference and feedforward. feedforward: add ff(t) (True) or
-    not. t_F: the ideal path's time constant [s] (the reference's).
+    not. t_F: the ideal path's time constant [s] (the reference's). The default gains are the
+    tuner's (``groundeffect tune-flare --law attitude``, docs/flare_laws.md).
     """
 
     reference: PathReference
-    k_H: float = 0.3
-    k_H_dot: float = 0.6
-    k_theta: float = 4.0
-    k_q: float = 3.0
+    k_H: float = 0.217
+    k_H_dot: float = 0.348
+    k_theta: float = 6.94
+    k_q: float = 4.00
     feedforward: bool = True
     t_F: float = T_F_PAPER
 
@@ -316,13 +318,15 @@ def lqr_weights(parameters: AircraftParameters, v_hat_0: float, *, H_scale: floa
     return Q, R
 
 
-def design_lqr_law(reference: PathReference, *, H_scale: float = 0.5, H_dot_scale: float = 0.3,
-                   theta_scale: float = 0.03, q_scale: float = 0.05, u_scale: float = 0.3,
-                   z_design=None, feedforward: bool = True) -> LQRFlareLaw:
+def design_lqr_law(reference: PathReference, *, H_scale: float = 0.205,
+                   H_dot_scale: float = 0.694, theta_scale: float = 0.0533,
+                   q_scale: float = 0.222, u_scale: float = 0.0304, z_design=None,
+                   feedforward: bool = True) -> LQRFlareLaw:
     """LQR designs on the reference's model at heights ``z_design`` (default: 13 heights
     geometric between the table's lowest and highest), each on the linear model of
     :mod:`groundeffect.dynamics.linear` with the speed held (flare.closed_loop's plant), with the
-    weights of :func:`lqr_weights`; the gains are stored in SI."""
+    weights of :func:`lqr_weights`; the gains are stored in SI. The default scales are the
+    tuner's (``groundeffect tune-flare --law lqr``, docs/flare_laws.md)."""
     from groundeffect.flare.closed_loop import autothrottle_plant
 
     if not isinstance(reference, PathReference):
