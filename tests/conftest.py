@@ -46,3 +46,45 @@ def derivation():
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
+
+
+@pytest.fixture(scope="session")
+def level_flight():
+    """Small-perturbation helpers shared by the flare and flare-law tests:
+    ``system(aircraft, z, law, throttle)`` is the flare system trimmed in level flight at
+    height z (the law's ideal path frozen by its t_F = 1e12 s) and its coefficient model;
+    ``max_rel_error(system, A, dx0, t_end)`` is the largest error of a nonlinear run from the
+    trim + dx0 against exp(A tau) dx0 over t_end [s], relative to each state's peak."""
+    from types import SimpleNamespace
+
+    import numpy as np
+    from scipy.integrate import solve_ivp
+    from scipy.linalg import expm
+
+    from groundeffect.dynamics.coefficients import build_coefficient_model
+    from groundeffect.simulation.flare import EntryTrim, FlareInputs, FlareSystem
+
+    def system(aircraft, z, law, throttle="auto"):
+        p = aircraft.parameters
+        model = build_coefficient_model(aircraft.derivatives)
+        tp = model.trim(z)
+        v = p.v_hat_0
+        entry = EntryTrim(x0=np.array([v, 0.0, tp.alpha_0, 0.0, z]), delta_Cm=-tp.Cm_0,
+                          thrust_over_weight=tp.CD_0 * v * v)
+        inp = FlareInputs(parameters=p, model=model, law=law, entry_height=z * p.c_bar,
+                          touchdown_height=0.5 * p.c_bar, throttle=throttle)
+        return FlareSystem(inputs=inp, entry=entry, H0=z * p.c_bar), model
+
+    def max_rel_error(flare_system, A, dx0, t_end):
+        taus = np.linspace(0.0, t_end / flare_system.t_n, 41)
+        y0 = flare_system.y0.copy()
+        y0[:5] += dx0
+        sol = solve_ivp(flare_system.rhs, (0.0, taus[-1]), y0, t_eval=taus, method="DOP853",
+                        rtol=1e-11, atol=1e-15)
+        x_nl = sol.y[:5] - flare_system.y0[:5, None]
+        x_lin = np.array([expm(A * tau) @ dx0 for tau in taus]).T
+        peak = np.abs(x_lin).max(axis=1)
+        keep = peak > 0
+        return float(np.max(np.abs(x_nl - x_lin).max(axis=1)[keep] / peak[keep]))
+
+    return SimpleNamespace(system=system, max_rel_error=max_rel_error)

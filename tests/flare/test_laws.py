@@ -8,8 +8,6 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
-from scipy.linalg import expm
 
 from groundeffect.dynamics.coefficients import build_coefficient_model
 from groundeffect.errors import InputError
@@ -17,8 +15,7 @@ from groundeffect.flare.closed_loop import autothrottle_plant, build_closed_loop
 from groundeffect.flare.law import LAW_NAMES, FlareControlLaw, FlareLaw, FlareState
 from groundeffect.flare.laws import (AttitudeFlareLaw, PathReference, ScheduledFlareLaw,
                                      design_lqr_law, lqr_gain_row, lqr_weights, make_law)
-from groundeffect.simulation.flare import (EntryTrim, FlareInputs, FlareSystem,
-                                           build_flare_system, simulate_flare)
+from groundeffect.simulation.flare import FlareInputs, build_flare_system, simulate_flare
 
 
 @pytest.fixture(scope="module")
@@ -161,14 +158,14 @@ def test_reference_is_the_ideal_path_and_its_feedforward_holds_the_equations_on_
 
 
 @pytest.mark.parametrize("name", ["scheduled", "attitude", "lqr"])
-def test_small_perturbation_nonlinear_follows_the_linear_closed_loop(paper_aircraft, name):
+def test_small_perturbation_nonlinear_follows_the_linear_closed_loop(paper_aircraft,
+                                                                      level_flight, name):
     """Level trim at z = 1 with the path frozen (t_F = 1e12 s), a 1e-5 disturbance in gamma and
     z: the nonlinear flare system follows exp(A_cl tau) of the law's linear closed loop to 0.5 %
     of each state's peak over 15 s."""
     p = paper_aircraft.parameters
     model = build_coefficient_model(paper_aircraft.derivatives)
-    z = 1.0
-    t_F = 1e12
+    z, t_F = 1.0, 1e12
     if name == "scheduled":
         law = ScheduledFlareLaw(V_R_high=0.04, T_v_high=2.5, V_R_low=0.2, T_v_low=1.5,
                                 t_F=t_F)
@@ -176,30 +173,13 @@ def test_small_perturbation_nonlinear_follows_the_linear_closed_loop(paper_aircr
         ref = PathReference(parameters=p, model=model, t_F=t_F)
         law = (AttitudeFlareLaw(reference=ref, t_F=t_F) if name == "attitude"
                else design_lqr_law(ref))
-    tp = model.trim(z)
-    v = p.v_hat_0
-    entry = EntryTrim(x0=np.array([v, 0.0, tp.alpha_0, 0.0, z]), delta_Cm=-tp.Cm_0,
-                      thrust_over_weight=tp.CD_0 * v * v)
-    inp = FlareInputs(parameters=p, model=model, law=law, entry_height=z * p.c_bar,
-                      touchdown_height=0.5 * p.c_bar)
-    system = FlareSystem(inputs=inp, entry=entry, H0=z * p.c_bar)
+    system, model = level_flight.system(paper_aircraft, z, law)
     # in trim the reference's feedforward cancels to its spline's interpolation error
     # (measured 4e-9 in dq_hat/dtau, 1e-4 of the response to the 1e-5 disturbance)
     np.testing.assert_allclose(system.rhs(0.0, system.y0)[:5], 0.0, atol=2e-8)
     A = np.zeros((5, 5))
     A[1:, 1:] = build_closed_loop(model.derivatives_at(z), p, law).A
-    dx0 = np.array([0, 1e-5, 0, 0, 1e-5])
-    taus = np.linspace(0.0, 15.0 / p.t_n, 41)
-    y0 = system.y0.copy()
-    y0[:5] += dx0
-    sol = solve_ivp(system.rhs, (0.0, taus[-1]), y0, t_eval=taus, method="DOP853", rtol=1e-11,
-                    atol=1e-15)
-    x_nl = sol.y[:5] - system.y0[:5, None]
-    x_lin = np.array([expm(A * tau) @ dx0 for tau in taus]).T
-    peak = np.abs(x_lin).max(axis=1)
-    keep = peak > 0
-    err = np.abs(x_nl - x_lin).max(axis=1)[keep] / peak[keep]
-    assert err.max() < 5e-3
+    assert level_flight.max_rel_error(system, A, np.array([0, 1e-5, 0, 0, 1e-5]), 15.0) < 5e-3
 
 
 def test_law_command_signs(paper_aircraft, ge_model, laws):

@@ -53,46 +53,21 @@ def test_entry_is_trimmed_and_autothrottle_holds_speed(paper_aircraft):
 
 
 # ------------------------------------------------------------------ linear model (other path)
-def _level_system(aircraft, z, law, throttle):
-    """The flare system flying level at height z (ideal path frozen by t_F = 1e12 s)."""
-    p = aircraft.parameters
-    model = build_coefficient_model(aircraft.derivatives)
-    tp = model.trim(z)
-    v = p.v_hat_0
-    entry = EntryTrim(x0=np.array([v, 0.0, tp.alpha_0, 0.0, z]), delta_Cm=-tp.Cm_0,
-                      thrust_over_weight=tp.CD_0 * v * v)
-    inp = FlareInputs(parameters=p, model=model, law=law, entry_height=z * p.c_bar,
-                      touchdown_height=0.5 * p.c_bar, throttle=throttle)
-    return FlareSystem(inputs=inp, entry=entry, H0=z * p.c_bar), model
-
-
-def _max_rel_error(system, A, dx0, t_end):
-    taus = np.linspace(0.0, t_end / system.t_n, 41)
-    y0 = system.y0.copy()
-    y0[:5] += dx0
-    sol = solve_ivp(system.rhs, (0.0, taus[-1]), y0, t_eval=taus, method="DOP853", rtol=1e-11,
-                    atol=1e-15)
-    x_nl = sol.y[:5] - system.y0[:5, None]
-    x_lin = np.array([expm(A * tau) @ dx0 for tau in taus]).T
-    keep = np.abs(x_lin).max(axis=1) > 0
-    return np.max(np.abs(x_nl - x_lin).max(axis=1)[keep] / np.abs(x_lin).max(axis=1)[keep])
-
-
 @pytest.mark.parametrize("z", [1.0, 2.0])
-def test_small_perturbation_open_loop_follows_linear_model(paper_aircraft, z):
+def test_small_perturbation_open_loop_follows_linear_model(paper_aircraft, level_flight, z):
     """Constant thrust, no controller, level trim at z; a 1e-5 disturbance in theta and z.
     Tolerance: each state within 0.5 % of its peak over 15 s, and the error is second order
     (halving the disturbance halves the relative error, 1.8-2.2x)."""
-    system, model = _level_system(paper_aircraft, z, FlareLaw(V_R=0.0, T_v=0.0, t_F=1e12),
+    system, model = level_flight.system(paper_aircraft, z, FlareLaw(V_R=0.0, T_v=0.0, t_F=1e12),
                                   "constant")
     A = build_linear_model(model.derivatives_at(z), paper_aircraft.parameters).A
-    e1 = _max_rel_error(system, A, np.array([0, 0, 1e-5, 0, 1e-5]), 15.0)
-    e2 = _max_rel_error(system, A, np.array([0, 0, 5e-6, 0, 5e-6]), 15.0)
+    e1 = level_flight.max_rel_error(system, A, np.array([0, 0, 1e-5, 0, 1e-5]), 15.0)
+    e2 = level_flight.max_rel_error(system, A, np.array([0, 0, 5e-6, 0, 5e-6]), 15.0)
     assert e1 < 5e-3
     assert 1.8 < e1 / e2 < 2.2
 
 
-def test_small_perturbation_closed_loop_follows_linear_closed_loop(paper_aircraft):
+def test_small_perturbation_closed_loop_follows_linear_closed_loop(paper_aircraft, level_flight):
     """Autothrottle and Eq. 11 at V_R = 0.03, T_v = 2 s about level flight at z = 1: the linear
     closed loop of flare.closed_loop (another engineer's code, state gamma, theta, q_hat, z)
     predicts the nonlinear run to 0.5 % of each state's peak over 20 s."""
@@ -100,11 +75,11 @@ def test_small_perturbation_closed_loop_follows_linear_closed_loop(paper_aircraf
 
     p = paper_aircraft.parameters
     V_R, T_v, z = 0.03, 2.0, 1.0
-    system, model = _level_system(paper_aircraft, z, FlareLaw(V_R=V_R, T_v=T_v, t_F=1e12), "auto")
+    system, model = level_flight.system(paper_aircraft, z, FlareLaw(V_R=V_R, T_v=T_v, t_F=1e12), "auto")
     A4 = build_closed_loop(model.derivatives_at(z), p, FlareLaw(V_R=V_R, T_v=T_v)).A
     A = np.zeros((5, 5))  # embed with dv = 0 (the autothrottle holds the speed)
     A[1:, 1:] = A4
-    e = _max_rel_error(system, A, np.array([0, 1e-5, 0, 0, 1e-5]), 20.0)
+    e = level_flight.max_rel_error(system, A, np.array([0, 1e-5, 0, 0, 1e-5]), 20.0)
     assert e < 5e-3
 
 

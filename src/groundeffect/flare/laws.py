@@ -116,6 +116,12 @@ def _feedback(gains: FeedbackGains, state: FlareState, *, H0: float, t_F: float,
     return cmd + 0.0
 
 
+def _check_gains(law, prefix: str, specs) -> None:
+    """check_gain on each (field, unit, example) of ``specs``."""
+    for n, unit, ex in specs:
+        check_gain(f"{prefix} {n}", getattr(law, n), unit=unit, example=ex)
+
+
 def _check_reference(reference, t_F: float) -> None:
     if not isinstance(reference, PathReference):
         raise InputError("the law needs a PathReference(parameters, model) for its attitude "
@@ -147,9 +153,9 @@ class ScheduledFlareLaw:
     name: ClassVar[str] = "scheduled"
 
     def __post_init__(self) -> None:
-        for n, unit, ex in (("V_R_high", "rad/s^2/m", "0.03"), ("V_R_low", "rad/s^2/m", "0.03"),
-                            ("T_v_high", "s", "2"), ("T_v_low", "s", "2")):
-            check_gain(f"scheduled law {n}", getattr(self, n), unit=unit, example=ex)
+        _check_gains(self, "scheduled law", (("V_R_high", "rad/s^2/m", "0.03"),
+                                             ("V_R_low", "rad/s^2/m", "0.03"),
+                                             ("T_v_high", "s", "2"), ("T_v_low", "s", "2")))
         require_positive("schedule height H_low", self.H_low, unit="m")
         require_positive("schedule height H_high", self.H_high, unit="m")
         if self.H_high <= self.H_low:
@@ -206,9 +212,9 @@ class AttitudeFlareLaw:
     name: ClassVar[str] = "attitude"
 
     def __post_init__(self) -> None:
-        for n, unit, ex in (("k_H", "rad/s^2/m", "0.3"), ("k_H_dot", "rad/s^2/(m/s)", "0.6"),
-                            ("k_theta", "1/s^2", "4"), ("k_q", "1/s", "3")):
-            check_gain(f"attitude law {n}", getattr(self, n), unit=unit, example=ex)
+        _check_gains(self, "attitude law", (("k_H", "rad/s^2/m", "0.2"),
+                                            ("k_H_dot", "rad/s^2/(m/s)", "0.35"),
+                                            ("k_theta", "1/s^2", "7"), ("k_q", "1/s", "4")))
         _check_reference(self.reference, self.t_F)
 
     def gains_at(self, H: float) -> FeedbackGains:
