@@ -28,8 +28,8 @@ def test_commands_table_matches_the_cli():
 
     text = README.read_text()
     table = text[text.index("| command |"):].split("\n\n", 1)[0]
-    listed = set(re.findall(r"`groundeffect ([a-z]+)", table))
-    listed |= set(re.findall(r"/ `([a-z]+) ", table))  # "`rootlocus height` / `rootlocus gain`"
+    listed = set(re.findall(r"`groundeffect ([a-z][a-z-]*)", table))   # tune-flare too
+    listed |= set(re.findall(r"/ `([a-z][a-z-]*) ", table))  # "`rootlocus height` / `rootlocus gain`"
     registered = {c.name for c in app.registered_commands} | {
         g.name for g in app.registered_groups}
     missing_in_readme = registered - listed
