@@ -72,3 +72,17 @@ def test_tune_flare_json(run_cli):
     assert len(data["tuning"]) == 9 and len(data["validation"]) == 12
     assert data["wall_time_s"] > 0 and data["workers"] == 2
     assert set(data["terms"]) == {"sink_rate", "distance", "path", "pitch", "effort"}
+
+
+def test_laws_run_on_the_vortex_lattice_table(run_cli):
+    """--source vlm: the LQR law, designed on the VLM table's model, lands within 0.2 m/s of the
+    ideal sink rate and 30 m of the ideal point; the paper's law on the same table does not."""
+    code, out, err = run_cli("flare", "--law", "lqr", "--source", "vlm", "--json")
+    assert code == 0, err
+    lqr = json.loads(out)
+    assert abs(lqr["sink_rate_m_s"] - lqr["ideal"]["sink_rate_m_s"]) < 0.2
+    assert abs(lqr["touchdown_distance_m"] - lqr["ideal"]["touchdown_distance_m"]) < 30.0
+    code, out, err = run_cli("flare", "--source", "vlm", "--json")
+    assert code == 0, err
+    paper = json.loads(out)
+    assert abs(paper["sink_rate_m_s"] - paper["ideal"]["sink_rate_m_s"]) > 0.2
