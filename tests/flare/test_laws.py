@@ -241,3 +241,19 @@ def test_must_show_soft_landing_in_ground_effect(paper_aircraft, ge_model, free_
         for law in (own, laws[name]):
             r0 = _fly(p, free_model, law, g)
             assert r0.touched_down and abs(r0.touchdown.sink_rate - 0.6) < 0.3
+
+
+def test_feedforward_switch_removes_exactly_ff(paper_aircraft, laws):
+    """feedforward=False changes the command by -ff(t) and nothing else."""
+    from dataclasses import replace
+
+    H0, t = 17.45, 3.0
+    V = paper_aircraft.parameters.V_0
+    s = FlareState(t=t, H=9.0, H_dot=-1.2, theta=0.02, q=0.01, gamma=-1.2 / V,
+                   alpha=0.02 + 1.2 / V, V=V)
+    for name in ("attitude", "lqr"):
+        law = laws[name]
+        off = replace(law, feedforward=False)
+        ff = law.reference.at(t, H0=H0)[2]
+        assert law.pitch_acceleration(s, H0=H0) - off.pitch_acceleration(s, H0=H0) == \
+            pytest.approx(ff, rel=1e-12, abs=1e-15)

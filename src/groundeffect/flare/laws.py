@@ -104,15 +104,17 @@ class PathReference:
 
 
 def _feedback(gains: FeedbackGains, state: FlareState, *, H0: float, t_F: float,
-              reference: PathReference | None) -> float:
-    """ff - (k_H eH + k_Hdot eHdot + k_theta etheta + k_q eq) [rad/s^2]."""
+              reference: PathReference | None, feedforward: bool = True) -> float:
+    """ff - (k_H eH + k_Hdot eHdot + k_theta etheta + k_q eq) [rad/s^2]; without a reference
+    only the two height terms, and ff only if ``feedforward``."""
     t = state.t
     eH = state.H - ideal_height(t, H0=H0, t_F=t_F)
     eHd = state.H_dot - ideal_height_rate(t, H0=H0, t_F=t_F)
     cmd = -(gains.k_H * eH + gains.k_H_dot * eHd)
     if reference is not None:
         th, q, ff = reference.at(t, H0=H0)
-        cmd += ff - gains.k_theta * (state.theta - th) - gains.k_q * (state.q - q)
+        cmd += (ff if feedforward else 0.0) - gains.k_theta * (state.theta - th) \
+            - gains.k_q * (state.q - q)
     return cmd + 0.0
 
 
@@ -222,11 +224,8 @@ class AttitudeFlareLaw:
                              k_q=self.k_q)
 
     def pitch_acceleration(self, state: FlareState, *, H0: float) -> float:
-        cmd = _feedback(self.gains_at(state.H), state, H0=H0, t_F=self.t_F,
-                        reference=self.reference)
-        if not self.feedforward:
-            cmd -= self.reference.at(state.t, H0=H0)[2]
-        return cmd
+        return _feedback(self.gains_at(state.H), state, H0=H0, t_F=self.t_F,
+                         reference=self.reference, feedforward=self.feedforward)
 
     def tunable(self) -> dict[str, float]:
         return {"k_H": self.k_H, "k_H_dot": self.k_H_dot, "k_theta": self.k_theta,
@@ -284,11 +283,8 @@ class LQRFlareLaw:
         return FeedbackGains(*(float(v) for v in self._spline(s)))
 
     def pitch_acceleration(self, state: FlareState, *, H0: float) -> float:
-        cmd = _feedback(self.gains_at(state.H), state, H0=H0, t_F=self.t_F,
-                        reference=self.reference)
-        if not self.feedforward:
-            cmd -= self.reference.at(state.t, H0=H0)[2]
-        return cmd
+        return _feedback(self.gains_at(state.H), state, H0=H0, t_F=self.t_F,
+                         reference=self.reference, feedforward=self.feedforward)
 
     def tunable(self) -> dict[str, float]:
         return {"H_scale": self.H_scale, "H_dot_scale": self.H_dot_scale,
