@@ -28,7 +28,9 @@ def test_glider_hand_computed():
     # ANGLE 2 deg is added to every section's Ainc (0, 0, -1.5)
     assert [math.degrees(s.twist) for s in wing.sections] == pytest.approx([2.0, 2.0, 0.5])
     assert wing.n_chord == 10 and wing.n_span == 12 + 8      # Nspan summed over sections
-    assert wing.chord_spacing == "cosine"
+    # spacings kept as AVL defines them (its parameter), per-SECTION counts per interval
+    assert wing.chord_spacing == 1.0 and wing.span_intervals == ((12, 1.0), (8, 1.0))
+    assert wing.incidence_rule == "normals" and not wing.split_at_hinge  # AVL's rules
     (flap,) = wing.controls
     assert (flap.name, flap.chord_fraction, flap.y_start, flap.y_end) == ("flap", pytest.approx(0.25), 0.0, 4.0)
     # the aileron (SgnDup = -1: opposite deflections left and right) has no lift or pitching
@@ -43,7 +45,7 @@ def test_glider_hand_computed():
     assert [s.z_le for s in stab.sections] == pytest.approx([1.1, 1.1])
     assert math.degrees(stab.sections[0].twist) == pytest.approx(-1.0)
     assert stab.area() == pytest.approx(1.2)
-    assert stab.span_spacing == "uniform" and stab.n_span == 6
+    assert stab.span_spacing == 0.0 and stab.n_span == 6
     assert stab.controls[0].chord_fraction == pytest.approx(0.4)
     assert np.allclose(stab.sections[0].camber.z_over_c, 0.0, atol=1e-12)   # NACA 0012
     # parameters an AVL file lacks: c_bar = Cref, A = Bref^2/Sref
@@ -73,12 +75,21 @@ def test_paper_aircraft_avl_has_ground_plane():
 @pytest.mark.parametrize("z", [None, 1.0])
 def test_avl_and_toml_of_the_same_aircraft_solve_alike(paper_aircraft, z):
     """examples/paper_aircraft.avl describes the default TOML configuration (flap deflection set
-    at solve time, as AVL does): two parsers, one lattice, the same coefficients."""
+    at solve time, as AVL does): two parsers, one lattice, the same coefficients once the TOML
+    surfaces take AVL's control rule (the panels keep their spacing across the hinge; the TOML
+    default makes the hinge a panel edge: with the 20 deg flap on 8 chordwise panels that gives
+    C_L 2 % higher in free air at 7 deg, see docs/vlm_solver.md)."""
+    import dataclasses
+
     from groundeffect.aero3d import solve_vlm
 
     a = load_aircraft(EXAMPLES / "paper_aircraft.avl")
     H = None if z is None else z * 5.0
-    ref = solve_vlm(paper_aircraft.geometry, alpha=math.radians(7), height=H)
+    g = paper_aircraft.geometry
+    g = dataclasses.replace(g, surfaces=tuple(
+        dataclasses.replace(s, split_at_hinge=False, incidence_rule="normals")
+        for s in g.surfaces))
+    ref = solve_vlm(g, alpha=math.radians(7), height=H)
     avl = solve_vlm(a.geometry, alpha=math.radians(7), height=H,
                     control_deflections={"flap": math.radians(20)})
     assert avl.lattice.n_panels == ref.lattice.n_panels

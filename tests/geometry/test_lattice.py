@@ -11,13 +11,14 @@ from groundeffect.geometry.planform import (AircraftGeometry, CamberLine, Contro
                                             LiftingSurface, WingSection)
 
 
-def _geometry(controls=(), camber=None, twist=0.0, symmetric=True, n_chord=6, n_span=9):
+def _geometry(controls=(), camber=None, twist=0.0, symmetric=True, n_chord=6, n_span=9,
+              **surface):
     cam = camber or CamberLine.flat()
     y0 = 0.0 if symmetric else -4.0
     secs = (WingSection(y0, 2.0, 0.0, camber=cam), WingSection(1.5, 1.6, 0.2, camber=cam),
             WingSection(4.0, 0.8, 0.6, 0.0, twist=twist, camber=cam))
     wing = LiftingSurface("wing", secs, controls=tuple(controls), symmetric=symmetric,
-                          n_chord=n_chord, n_span=n_span)
+                          n_chord=n_chord, n_span=n_span, **surface)
     return AircraftGeometry((wing,), S_ref=wing.area(), c_ref=1.5, b_ref=8.0, x_cg=0.5)
 
 
@@ -38,7 +39,8 @@ def test_panel_areas_sum_to_the_planform_area_and_breaks_are_strip_edges():
 
 
 def test_vortex_and_collocation_points_sit_at_quarter_and_three_quarter_chord():
-    g = _geometry(n_chord=1, n_span=4)
+    """The classic rule: vortex at 1/4, control point at 3/4 of each panel, mid-strip."""
+    g = _geometry(n_chord=1, n_span=4, mesh_rule="midpoint")
     lat = build_lattice(g)
     c = lat.corners
     np.testing.assert_allclose(lat.a, c[:, 0] + 0.25 * (c[:, 3] - c[:, 0]), atol=1e-12)
@@ -46,6 +48,35 @@ def test_vortex_and_collocation_points_sit_at_quarter_and_three_quarter_chord():
     mid_le, mid_te = 0.5 * (c[:, 0] + c[:, 1]), 0.5 * (c[:, 3] + c[:, 2])
     np.testing.assert_allclose(lat.collocation, mid_le + 0.75 * (mid_te - mid_le), atol=1e-12)
     assert np.all(lat.b[:, 1] > lat.a[:, 1])  # A -> B towards +y
+
+
+@pytest.mark.parametrize("n_chord", [1, 3, 5])
+def test_avl_rule_places_points_on_one_cosine_grid(n_chord):
+    """AVL's rule, written out from its documented formulas: chordwise, with dt = pi/(4N+2),
+    panel i has its edge at (4i-3) dt, its vortex at (4i-2) dt and its control point at 4i dt
+    (x/c = (1 - cos t)/2; first edge 0, last 1); spanwise, the 2 n + 1 points of the span
+    distribution (cosine here, a non-symmetric single interval) alternate edge, control point,
+    edge, so each control point is at the middle of its strip in the cosine variable."""
+    secs = (WingSection(-2.0, 1.0, 0.0), WingSection(2.0, 1.0, 0.0))
+    n = 5
+    wing = LiftingSurface("w", secs, symmetric=False, n_chord=n_chord, n_span=n,
+                          chord_spacing="cosine", span_spacing="cosine")
+    lat = build_lattice(AircraftGeometry((wing,), S_ref=4.0, c_ref=1.0, b_ref=4.0, x_cg=0.0))
+    dt = np.pi / (4 * n_chord + 2)
+    i = np.arange(1, n_chord + 1)
+    x = lambda t: 0.5 * (1.0 - np.cos(t))  # noqa: E731
+    edges = np.concatenate([[0.0], x((4 * i[1:] - 3) * dt), [1.0]])
+    k = np.arange(2 * n + 1)
+    ys = -2.0 + 4.0 * 0.5 * (1.0 - np.cos(np.pi * k / (2 * n)))
+    order = np.lexsort((lat.collocation[:, 0], lat.collocation[:, 1]))
+    col = lat.collocation[order].reshape(n, n_chord, 3)
+    np.testing.assert_allclose(col[:, :, 1], np.repeat(ys[1::2, None], n_chord, 1), atol=1e-12)
+    np.testing.assert_allclose(col[0, :, 0], x(4 * i * dt), atol=1e-12)
+    np.testing.assert_allclose(np.sort(np.unique(lat.a[:, 0].round(12))), x((4 * i - 2) * dt),
+                               atol=1e-12)
+    np.testing.assert_allclose(np.unique(lat.corners[:, 0, 0].round(12)), edges[:-1],
+                               atol=1e-12)
+    np.testing.assert_allclose(np.unique(lat.a[:, 1].round(12)), ys[0:-1:2], atol=1e-12)
 
 
 def test_legs_chain_to_the_trailing_edge():
@@ -69,8 +100,8 @@ def test_explicit_mirror_doubles_the_lattice_symmetrically():
 
 def test_camber_and_deflection_tilt_the_normals():
     """A NACA-like parabolic camber line z = 4 m x (1 - x) has slope 4 m (1 - 2x); a positive
-    flap deflection rotates the normals of the flapped panels aft (trailing edge down) by
-    exactly the deflection, and the deflected trailing edge drops by d sin(delta), d its
+    flap deflection rotates the normals of the flapped panels aft (trailing edge down) about
+    the hinge line by exactly the deflection (AVL's rule), and the deflected trailing edge drops by d sin(delta), d its
     distance from the (swept) hinge line."""
     m = 0.04
     x = np.linspace(0, 1, 201)
@@ -93,9 +124,15 @@ def test_camber_and_deflection_tilt_the_normals():
     flat = lat.normals(np.array([0.0]))
     defl = lat.normals(np.array([d]))
     on = lat.control_index == 0
-    ang = np.arccos(np.clip(np.sum(flat * defl, axis=1), -1, 1))
-    np.testing.assert_allclose(ang[on], d, atol=1e-12)
-    np.testing.assert_allclose(ang[~on], 0.0, atol=1e-12)
+    k = lat.hinge_b[on] - lat.hinge_a[on]
+    k /= np.linalg.norm(k, axis=1, keepdims=True)
+    perp = lambda n: n - np.sum(n * k, axis=1, keepdims=True) * k  # noqa: E731
+    p0, p1 = perp(flat[on]), perp(defl[on])
+    cosang = np.sum(p0 * p1, axis=1) / np.linalg.norm(p0, axis=1) / np.linalg.norm(p1, axis=1)
+    np.testing.assert_allclose(np.arccos(np.clip(cosang, -1, 1)), d, atol=1e-12)
+    np.testing.assert_allclose(np.sum(flat[on] * k, axis=1), np.sum(defl[on] * k, axis=1),
+                               atol=1e-14)
+    np.testing.assert_allclose(defl[~on], flat[~on], atol=1e-14)
     assert np.all(defl[on, 0] > flat[on, 0])
     corners = lat.deflected_corners(np.array([d]))
     drop = lat.corners[on, 2, 2] - corners[on, 2, 2]

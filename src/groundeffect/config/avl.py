@@ -55,10 +55,14 @@ _KEYWORDS = ("SURF", "SECT", "NACA", "AFIL", "AIRF", "CONT", "YDUP", "SCAL", "TR
              "COMP", "INDE", "NOWA", "NOAL", "NOLO", "CLAF", "CDCL", "DESI", "BODY", "BFIL")
 
 
-def _spacing(value: float) -> str:
-    """AVL spacing parameter -> lattice spacing name (see module docstring)."""
-    k = int(round(abs(value)))
-    return "uniform" if k in (0, 3) else "cosine"
+def _spacing(path: Path, name: str, label: str, value: float) -> float:
+    """AVL's spacing parameter, kept as AVL defines it (sign and fractional blends; see
+    :mod:`groundeffect.geometry.spacing`); refused outside [-3, 3]."""
+    if not -3.0 <= value <= 3.0:
+        raise ConfigError(f"{path}: surface {name!r}: {label} = {value:g} must be in [-3, 3] "
+                          "(AVL: 0 uniform, 1 cosine, 2 sine, -2 sine fine at the end, 3 "
+                          "uniform, fractions blend)")
+    return float(value)
 
 
 class _Lines:
@@ -142,9 +146,12 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
         if label != "Cspace" and v != int(v):
             raise ConfigError(f"{lines.path}: surface {name.strip()!r}: {label} = {v:g} must be "
                               "a whole number of panels")
-    surf = {"name": name.strip(), "n_chord": int(vals[0]), "chord_spacing": _spacing(vals[1]),
+    sname = name.strip()
+    surf = {"name": sname, "n_chord": int(vals[0]),
+            "chord_spacing": _spacing(lines.path, sname, "Cspace", vals[1]),
             "n_span": int(vals[2]) if len(vals) >= 4 else None,
-            "span_spacing": _spacing(vals[3]) if len(vals) >= 4 else None,
+            "span_spacing": (_spacing(lines.path, sname, "Sspace", vals[3])
+                             if len(vals) >= 4 else None),
             "ydup": None, "scale": (1.0, 1.0, 1.0), "translate": (0.0, 0.0, 0.0),
             "angle": 0.0, "sections": []}
     if surf["n_chord"] < 1:
@@ -180,6 +187,8 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
                                   "be a whole number of strips")
             section = {"xyz": tuple(v[:3]), "chord": v[3], "ainc": v[4],
                        "n_span": int(v[5]) if len(v) >= 7 else None,
+                       "span_spacing": (_spacing(lines.path, name.strip(), "SECTION Sspace",
+                                                 v[6]) if len(v) >= 7 else None),
                        "camber": CamberLine.flat(), "controls": [], "line": lineno}
             surf["sections"].append(section)
         elif kw in ("NACA", "AFIL", "AIRF", "CONT"):
@@ -321,17 +330,32 @@ def _build_surface(path: Path, s: dict, iysym: bool) -> LiftingSurface | None:
                                        y_end=sections[runs[-1] + 1].y, gain=float(gains[0])))
     n_span = s["n_span"]
     span_spacing = s["span_spacing"]
+    intervals = None
     if n_span is None:
-        counts = [sec["n_span"] for sec in ordered[:-1]]
-        if any(c is None for c in counts):
+        # AVL's per-SECTION Nspan Sspace: each interval from its inboard section's values
+        first = [ordered[i] if order[0] == 0 else ordered[i + 1] for i in range(len(ordered) - 1)]
+        if any(sec["n_span"] is None for sec in first):
             raise ConfigError(f"{path}: surface {s['name']!r}: give Nspan Sspace on the SURFACE "
                               "line or on every SECTION but the last")
-        n_span, span_spacing = int(sum(counts)), "cosine"
+        reverse = order[0] != 0
+        for sec in first:
+            if sec["n_span"] < 1:
+                raise ConfigError(f"{path}: line {sec['line']}: surface {s['name']!r} SECTION "
+                                  f"Nspan = {sec['n_span']} must be >= 1")
+        # described tip to root in the file: the mirrored distribution is -Sspace
+        intervals = tuple((int(sec["n_span"]),
+                           -sec["span_spacing"] if reverse else sec["span_spacing"])
+                          for sec in first)
+        n_span, span_spacing = int(sum(n for n, _ in intervals)), 1.0
+    elif order[0] != 0:
+        span_spacing = -span_spacing
     try:
         return LiftingSurface(name=s["name"], sections=tuple(sections),
                               controls=tuple(controls), symmetric=symmetric,
                               n_chord=s["n_chord"], n_span=int(n_span),
-                              chord_spacing=s["chord_spacing"], span_spacing=span_spacing)
+                              chord_spacing=s["chord_spacing"], span_spacing=span_spacing,
+                              span_intervals=intervals, incidence_rule="normals",
+                              split_at_hinge=False)
     except GeometryError as exc:
         raise ConfigError(f"{path}: surface {s['name']!r}: {exc}") from None
 

@@ -28,7 +28,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from groundeffect.errors import GeometryError
-from groundeffect.geometry.planform import AircraftGeometry, LiftingSurface
+from groundeffect.geometry.planform import AircraftGeometry, LiftingSurface, spacing_parameter
+from groundeffect.geometry.spacing import (avl_chord_spacing, avl_spacing, spacing_map,
+                                           spacing_unmap)
 
 __all__ = ["Lattice", "build_lattice", "rotation_about_axis"]
 
@@ -79,6 +81,8 @@ class Lattice:
     surface_reference: np.ndarray
     symmetric: bool
     control_gain: np.ndarray | None = None
+    control_fraction: np.ndarray | None = None
+    incidence_tilt: np.ndarray | None = None
 
     @property
     def n_panels(self) -> int:
@@ -120,15 +124,40 @@ class Lattice:
         if self.control_gain is not None:
             d = d * self.control_gain
         out[m] = d[self.control_index[m]]
+        if self.control_fraction is not None:
+            out *= self.control_fraction
         return out
 
     def normals(self, deflections: np.ndarray) -> np.ndarray:
-        """Boundary-condition normals (N, 3): the geometric normal rotated nose-down by the
-        camber angle and trailing-edge-down by the panel's control deflection [rad]."""
-        theta = self.camber_angle - self.panel_deflection(deflections)
-        n = (np.cos(theta)[:, None] * self.normal_geometric
-             - np.sin(theta)[:, None] * self.chord_direction)
-        return n / np.linalg.norm(n, axis=1, keepdims=True)
+        """Boundary-condition normals (N, 3), AVL's construction: the chord direction is turned
+        nose-down by theta = camber angle - incidence tilt [rad] towards the geometric normal,
+        the normal is perpendicular to it and to the bound vortex (for an unswept panel: the
+        geometric normal rotated nose-down by theta); then the normals of the panels behind a
+        hinge rotate about the hinge line, trailing edge down, by the panel's deflection."""
+        theta = np.array(self.camber_angle, dtype=float)
+        if self.incidence_tilt is not None:
+            theta = theta - self.incidence_tilt
+        ec = (np.cos(theta)[:, None] * self.chord_direction
+              + np.sin(theta)[:, None] * self.normal_geometric)
+        n = np.cross(ec, self.b - self.a)
+        n *= np.sign(np.einsum("ij,ij->i", n, self.normal_geometric))[:, None]
+        n /= np.linalg.norm(n, axis=1, keepdims=True)
+        delta = self.panel_deflection(deflections)
+        idx = np.nonzero((self.control_index >= 0) & (delta != 0.0))[0]
+        if idx.size:
+            k = self._hinge_axis(idx)
+            n[idx] = _rodrigues(n[idx], k, delta[idx])
+        return n
+
+    def _hinge_axis(self, idx: np.ndarray) -> np.ndarray:
+        """Unit hinge directions (M, 3) of panels ``idx``, in the sense that turns the
+        trailing edge down for a positive angle."""
+        k = self.hinge_b[idx] - self.hinge_a[idx]
+        k /= np.linalg.norm(k, axis=1, keepdims=True)
+        flip = np.einsum("ij,ij->i", self.normal_geometric[idx],
+                         np.cross(self.chord_direction[idx], k)) < 0
+        k[flip] *= -1.0
+        return k
 
     def deflected_corners(self, deflections: np.ndarray) -> np.ndarray:
         """Panel corners (N, 4, 3) with the panels behind each hinge rotated trailing edge
@@ -138,20 +167,19 @@ class Lattice:
         idx = np.nonzero((self.control_index >= 0) & (delta != 0.0))[0]
         if idx.size == 0:
             return out
-        k = self.hinge_b[idx] - self.hinge_a[idx]
-        k /= np.linalg.norm(k, axis=1, keepdims=True)
-        # axis sense such that a positive angle moves the trailing edge down
-        flip = np.einsum("ij,ij->i", self.normal_geometric[idx],
-                         np.cross(self.chord_direction[idx], k)) < 0
-        k[flip] *= -1.0
+        k = self._hinge_axis(idx)
         r = self.corners[idx] - self.hinge_a[idx][:, None, :]  # (M, 4, 3)
-        c, s = np.cos(delta[idx])[:, None, None], np.sin(delta[idx])[:, None, None]
-        kk = k[:, None, :]
-        # Rodrigues: r c + (k x r) s + k (k . r)(1 - c)
-        rot = (r * c + np.cross(np.broadcast_to(kk, r.shape), r) * s
-               + kk * np.sum(kk * r, axis=-1, keepdims=True) * (1.0 - c))
+        rot = _rodrigues(r, k[:, None, :], delta[idx][:, None])
         out[idx] = rot + self.hinge_a[idx][:, None, :]
         return out
+
+
+def _rodrigues(v: np.ndarray, k: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Vectors ``v`` (..., 3) rotated about unit axes ``k`` (broadcast) by ``angle`` [rad]
+    (broadcast over the leading axes): v c + (k x v) s + k (k . v)(1 - c)."""
+    c, s = np.cos(angle)[..., None], np.sin(angle)[..., None]
+    k = np.broadcast_to(k, v.shape)
+    return v * c + np.cross(k, v) * s + k * np.sum(k * v, axis=-1, keepdims=True) * (1.0 - c)
 
 
 def rotation_about_axis(axis: np.ndarray, angle: float) -> np.ndarray:
@@ -162,74 +190,117 @@ def rotation_about_axis(axis: np.ndarray, angle: float) -> np.ndarray:
     return np.eye(3) + np.sin(angle) * K + (1.0 - np.cos(angle)) * (K @ K)
 
 
-def _fractions(n: int, spacing: str) -> np.ndarray:
-    """n + 1 ascending fractions in [0, 1]."""
-    k = np.arange(n + 1) / n
-    if spacing == "cosine":
-        return 0.5 * (1.0 - np.cos(np.pi * k))
-    return k
+def _section_arc(surface: LiftingSurface) -> np.ndarray:
+    """Arc length [m] of the sections' leading edges in the y-z plane, from the first (the
+    spanwise variable of the spacing, as in AVL)."""
+    yz = np.array([[s.y, s.z_le] for s in surface.sections])
+    return np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(yz, axis=0).T))])
 
 
-def _span_edges(surface: LiftingSurface) -> np.ndarray:
-    """Strip-edge y [m] of the described part: n_span strips, every section and control edge a
-    strip edge, strips allotted to the intervals by their length in the spacing variable."""
-    y0, y1 = surface.sections[0].y, surface.sections[-1].y
-    breaks = [s.y for s in surface.sections]
-    for c in surface.controls:
-        for yy in (c.y_start, c.y_end):
-            if y0 + 1e-9 < yy < y1 - 1e-9:
-                breaks.append(yy)
-    breaks = np.unique(np.round(np.array(breaks), 12))
-    cosine = surface.span_spacing == "cosine"
-    if cosine and surface.symmetric:
-        # half of a full-span cosine distribution: fine at the tip, coarse at the root
-        to_t = lambda y: np.arcsin(np.clip(y / y1, -1.0, 1.0))  # noqa: E731
-        from_t = lambda t: y1 * np.sin(t)  # noqa: E731
-    elif cosine:
-        to_t = lambda y: np.arccos(np.clip(1.0 - 2.0 * (y - y0) / (y1 - y0), -1, 1))  # noqa
-        from_t = lambda t: y0 + 0.5 * (y1 - y0) * (1.0 - np.cos(t))  # noqa: E731
-    else:
-        to_t = lambda y: y  # noqa: E731
-        from_t = lambda t: t  # noqa: E731
-    tb = to_t(breaks)
+def _allot_strips(breaks: np.ndarray, n: int, p: float):
+    """Edges and control points (fractions of the arc) when AVL's fudge cannot put an edge on
+    every break (more breaks than strips near them): the strips are allotted to the intervals
+    between breaks by their length in the spacing variable u (at least one each), and spread
+    uniformly in u within each, control points at the middle in u."""
+    u = spacing_unmap(breaks, p)
     n_int = breaks.size - 1
-    n_total = max(surface.n_span, n_int)
-    share = np.diff(tb) / (tb[-1] - tb[0]) * n_total
+    n_total = max(n, n_int)
+    share = np.diff(u) / (u[-1] - u[0]) * n_total
     counts = np.maximum(1, np.floor(share).astype(int))
     while counts.sum() < n_total:  # hand out the remainder by the largest deficit
         counts[np.argmax(share - counts)] += 1
     while counts.sum() > n_total:
         i = np.argmax(np.where(counts > 1, counts - share, -np.inf))
         counts[i] -= 1
-    edges = [breaks[0]]
+    nodes, cps = [breaks[0]], []
     for k in range(n_int):
-        t = np.linspace(tb[k], tb[k + 1], counts[k] + 1)[1:]
-        edges.extend(from_t(t))
-    edges = np.array(edges)
-    edges[0], edges[-1] = y0, y1
-    for k, yb in enumerate(breaks):  # exact break positions
-        edges[np.argmin(np.abs(edges - yb))] = yb
-    return edges
+        x = spacing_map(np.linspace(u[k], u[k + 1], 2 * counts[k] + 1), p)
+        x[0], x[-1] = breaks[k], breaks[k + 1]
+        nodes.extend(x[2::2])
+        cps.extend(x[1::2])
+    return np.array(nodes), np.array(cps)
 
 
-def _section_state(surface: LiftingSurface, y: float):
-    """(x_le, z_le, chord, twist+incidence, index of the inboard section, span fraction t)."""
-    secs = surface.sections
-    ys = np.array([s.y for s in secs])
-    k = int(np.clip(np.searchsorted(ys, y, side="right") - 1, 0, len(secs) - 2))
-    s0, s1 = secs[k], secs[k + 1]
-    t = (y - s0.y) / (s1.y - s0.y)
-    lerp = lambda p, q: (1.0 - t) * p + t * q  # noqa: E731
-    return (lerp(s0.x_le, s1.x_le), lerp(s0.z_le, s1.z_le), lerp(s0.chord, s1.chord),
-            lerp(s0.twist, s1.twist) + surface.incidence, k, t)
+def _span_strips(surface: LiftingSurface):
+    """Strips of the described part: (interval index k (S,), fractions f1, f2, fc (S,) of the
+    strip's left edge, right edge and control point within section interval k).
+
+    AVL's rule (see :mod:`.spacing`): with ``span_intervals`` each section interval has its own
+    2 n + 1 point distribution; otherwise one distribution of 2 N + 1 points runs over the whole
+    arc and the edge nearest each section (and each control's end) is moved onto it, the
+    edges and control points between two such edges stretched linearly (AVL's fudge). The
+    control point is the even point of the distribution (``mesh_rule="avl"``) or the strip's
+    geometric middle (``"midpoint"``)."""
+    s_sec = _section_arc(surface)
+    sym = surface.symmetric
+    if surface.span_intervals is not None:
+        nodes, cps = [s_sec[0]], []
+        for k, (n, sp) in enumerate(surface.span_intervals):
+            f = avl_spacing(2 * int(n) + 1, spacing_parameter(sp, span_of_symmetric=sym))
+            length = s_sec[k + 1] - s_sec[k]
+            nodes.extend(s_sec[k] + length * f[2::2])
+            cps.extend(s_sec[k] + length * f[1::2])
+        nodes, cps = np.array(nodes), np.array(cps)
+        nodes[np.searchsorted(nodes, s_sec[1:-1] - 1e-12)] = s_sec[1:-1]
+    else:
+        n = surface.n_span
+        p_span = spacing_parameter(surface.span_spacing, span_of_symmetric=sym)
+        f = avl_spacing(2 * n + 1, p_span)
+        nodes, cps = s_sec[-1] * f[0::2], s_sec[-1] * f[1::2]
+        ys = np.array([sec.y for sec in surface.sections])
+        breaks = list(s_sec)
+        for c in surface.controls:
+            for yy in (c.y_start, c.y_end):
+                if ys[0] + 1e-9 < yy < ys[-1] - 1e-9:
+                    breaks.append(float(np.interp(yy, ys, s_sec)))
+        breaks = np.unique(np.round(np.array(breaks), 12))
+        idx = np.array([int(np.argmin(np.abs(nodes - b))) for b in breaks])
+        idx[0], idx[-1] = 0, n
+        if np.all(np.diff(idx) > 0):  # AVL's fudge
+            new_nodes, new_cps = nodes.copy(), cps.copy()
+            for (i0, i1), (b0, b1) in zip(zip(idx[:-1], idx[1:]),
+                                          zip(breaks[:-1], breaks[1:])):
+                scale = (b1 - b0) / (nodes[i1] - nodes[i0])
+                new_nodes[i0:i1 + 1] = b0 + scale * (nodes[i0:i1 + 1] - nodes[i0])
+                new_cps[i0:i1] = b0 + scale * (cps[i0:i1] - nodes[i0])
+            nodes, cps = new_nodes, new_cps
+        else:
+            nodes, cps = _allot_strips(breaks / s_sec[-1], n, p_span)
+            nodes, cps = s_sec[-1] * nodes, s_sec[-1] * cps
+    mid = 0.5 * (nodes[:-1] + nodes[1:])
+    k = np.clip(np.searchsorted(s_sec, mid, side="right") - 1, 0, len(s_sec) - 2)
+    length = s_sec[k + 1] - s_sec[k]
+    f1 = np.clip((nodes[:-1] - s_sec[k]) / length, 0.0, 1.0)
+    f2 = np.clip((nodes[1:] - s_sec[k]) / length, 0.0, 1.0)
+    fc = (cps - s_sec[k]) / length if surface.mesh_rule == "avl" else 0.5 * (f1 + f2)
+    return k, f1, f2, fc
 
 
-def _chord_line(surface: LiftingSurface, y: float):
-    """Leading- and trailing-edge points (3,) of the twisted chord line at span station y."""
-    x_le, z_le, c, tw, _, _ = _section_state(surface, y)
-    le = np.array([x_le, y, z_le])
-    te = le + c * np.array([np.cos(tw), 0.0, -np.sin(tw)])
-    return le, te
+def _edge(surface: LiftingSurface, k: int, f: float):
+    """Chord line at fraction ``f`` of section interval ``k``: (leading edge (3,), leading-
+    to-trailing-edge vector (3,), chord [m], incidence tilt of the normals [rad]).
+
+    ``incidence_rule="rotate"``: the chord line is rotated nose up by the interpolated twist +
+    incidence and the tilt is 0; ``"normals"``: the chord line stays along +x and the normals
+    tilt by atan2 of the interpolated chord projections c sin(a), c cos(a) (AVL's rule)."""
+    s0, s1 = surface.sections[k], surface.sections[k + 1]
+    le = (1.0 - f) * np.array([s0.x_le, s0.y, s0.z_le]) + f * np.array([s1.x_le, s1.y, s1.z_le])
+    c = (1.0 - f) * s0.chord + f * s1.chord
+    a0, a1 = s0.twist + surface.incidence, s1.twist + surface.incidence
+    if surface.incidence_rule == "rotate":
+        tw = (1.0 - f) * a0 + f * a1
+        return le, c * np.array([np.cos(tw), 0.0, -np.sin(tw)]), c, 0.0
+    tilt = np.arctan2((1.0 - f) * s0.chord * np.sin(a0) + f * s1.chord * np.sin(a1),
+                      (1.0 - f) * s0.chord * np.cos(a0) + f * s1.chord * np.cos(a1))
+    return le, np.array([c, 0.0, 0.0]), c, float(tilt)
+
+
+def _chordwise(n: int, spacing: float, rule: str):
+    """(edges (n + 1,), vortices (n,), control points (n,)) chord fractions of one strip."""
+    if rule == "avl":
+        return avl_chord_spacing(n, spacing)
+    e = avl_spacing(n + 1, spacing)
+    return e, e[:-1] + 0.25 * np.diff(e), e[:-1] + 0.75 * np.diff(e)
 
 
 def _surface_reference(surface: LiftingSurface) -> np.ndarray:
@@ -243,15 +314,14 @@ def _surface_reference(surface: LiftingSurface) -> np.ndarray:
     return np.array([x_le + 0.25 * mac, num / den, z_le])
 
 
-def _build_surface(surface: LiftingSurface, si: int, control_offset: int, strip_offset: int):
-    edges = _span_edges(surface)
+def _check_controls(surface: LiftingSurface) -> None:
     y0, y1 = surface.sections[0].y, surface.sections[-1].y
     for c in surface.controls:
         if min(c.y_end, y1) - max(c.y_start, y0) <= 1e-9:
             raise GeometryError(f"surface {surface.name!r}: control {c.name!r} spans y = "
                                 f"{c.y_start:g} .. {c.y_end:g} m, outside the surface's "
                                 f"{y0:g} .. {y1:g} m; give a span extent on the surface")
-    if surface.controls and surface.n_chord < 2:
+    if surface.controls and surface.split_at_hinge and surface.n_chord < 2:
         raise GeometryError(f"surface {surface.name!r} has controls but n_chord = "
                             f"{surface.n_chord}; give n_chord >= 2 so that the hinge is a "
                             "panel edge")
@@ -262,68 +332,84 @@ def _build_surface(surface: LiftingSurface, si: int, control_offset: int, strip_
                 raise GeometryError(f"surface {surface.name!r}: controls overlap in span "
                                     f"(y = {max(p0, q0):g} .. {min(p1, q1):g} m); give each "
                                     "span station at most one control")
+
+
+def _build_surface(surface: LiftingSurface, si: int, control_offset: int, strip_offset: int):
+    _check_controls(surface)
     rows = {k: [] for k in ("corners", "a", "b", "an", "bn", "next", "col", "ng", "cd", "cam",
-                            "area", "strip", "ctrl", "ha", "hb")}
+                            "tilt", "area", "strip", "ctrl", "frac", "ha", "hb")}
     strip_y, strip_w = [], []
-    base = np.asarray(_fractions(surface.n_chord, surface.chord_spacing))
+    rule = surface.mesh_rule
+    cp = spacing_parameter(surface.chord_spacing)
+    base = _chordwise(surface.n_chord, cp, rule)
+    s_sec = _section_arc(surface)
     n_done = 0
-    for j in range(edges.size - 1):
-        yl, yr = edges[j], edges[j + 1]
+    for j, (k, f1, f2, fc) in enumerate(zip(*_span_strips(surface))):
+        le_l, v_l, _, _ = _edge(surface, k, f1)
+        le_r, v_r, _, _ = _edge(surface, k, f2)
+        _, _, cc, tilt = _edge(surface, k, fc)
+        yl, yr = le_l[1], le_r[1]
         ym = 0.5 * (yl + yr)
         ctrl = -1
         for ci, c in enumerate(surface.controls):
             if c.y_start - 1e-9 <= ym <= c.y_end + 1e-9:
                 ctrl = ci
-        if ctrl >= 0:
-            hinge = 1.0 - surface.controls[ctrl].chord_fraction
+        hinge = None if ctrl < 0 else 1.0 - surface.controls[ctrl].chord_fraction
+        if hinge is not None and surface.split_at_hinge:
             n_front = int(np.clip(round(surface.n_chord * hinge), 1, surface.n_chord - 1))
-            fr = np.concatenate([hinge * _fractions(n_front, surface.chord_spacing),
-                                 hinge + (1 - hinge) * _fractions(surface.n_chord - n_front,
-                                                                 surface.chord_spacing)[1:]])
+            e0, v0, c0 = _chordwise(n_front, cp, rule)
+            e1, v1, c1 = _chordwise(surface.n_chord - n_front, cp, rule)
+            sc = lambda x: hinge + (1.0 - hinge) * x  # noqa: E731
+            edges = np.concatenate([hinge * e0, sc(e1)[1:]])
+            xv = np.concatenate([hinge * v0, sc(v1)])
+            xc = np.concatenate([hinge * c0, sc(c1)])
         else:
-            hinge = None
-            fr = base
-        le_l, te_l = _chord_line(surface, yl)
-        le_r, te_r = _chord_line(surface, yr)
-        _, _, _, _, k_sec, t_sec = _section_state(surface, ym)
-        cam0 = surface.sections[k_sec].camber
-        cam1 = surface.sections[k_sec + 1].camber
-        # the strip's chordwise panels at once; fractions along the left and right chord lines
-        f0, f1 = fr[:-1], fr[1:]
+            edges, xv, xc = base
+        f0, f1e = edges[:-1], edges[1:]
         nk = f0.size
-        pl = lambda f: le_l + np.asarray(f)[:, None] * (te_l - le_l)  # noqa: E731
-        pr = lambda f: le_r + np.asarray(f)[:, None] * (te_r - le_r)  # noqa: E731
-        c4 = np.stack([pl(f0), pr(f0), pr(f1), pl(f1)], axis=1)
-        fq, f3 = f0 + 0.25 * (f1 - f0), f0 + 0.75 * (f1 - f0)
-        fn = np.append(fq[1:], 1.0)  # next leg node: the next panel's bound line, or the TE
+        pl = lambda f: le_l + np.asarray(f)[:, None] * v_l  # noqa: E731
+        pr = lambda f: le_r + np.asarray(f)[:, None] * v_r  # noqa: E731
+        c4 = np.stack([pl(f0), pr(f0), pr(f1e), pl(f1e)], axis=1)
+        fn = np.append(xv[1:], 1.0)  # next leg node: the next panel's bound line, or the TE
         start = n_done
         n_done += nk
         rows["corners"].append(c4)
-        rows["a"].append(pl(fq))
-        rows["b"].append(pr(fq))
+        rows["a"].append(pl(xv))
+        rows["b"].append(pr(xv))
         rows["an"].append(pl(fn))
         rows["bn"].append(pr(fn))
         rows["next"].append(np.append(start + np.arange(1, nk), -1))
-        rows["col"].append(0.5 * (pl(f3) + pr(f3)))
+        w = (fc - f1) / (f2 - f1)
+        rows["col"].append((1.0 - w) * pl(xc) + w * pr(xc))
         cr = np.cross(c4[:, 2] - c4[:, 0], c4[:, 1] - c4[:, 3])
         crn = np.linalg.norm(cr, axis=1)
         rows["area"].append(0.5 * crn)
         n = cr / crn[:, None]
-        chord = 0.5 * ((te_l - le_l) + (te_r - le_r))
+        chord = 0.5 * (v_l + v_r)
         chord = chord[None, :] - (n @ chord)[:, None] * n
         rows["ng"].append(n)
         rows["cd"].append(chord / np.linalg.norm(chord, axis=1, keepdims=True))
-        slope = (1.0 - t_sec) * cam0.slope(f3) + t_sec * cam1.slope(f3)
+        sec0, sec1 = surface.sections[k], surface.sections[k + 1]
+        slope = ((1.0 - fc) * sec0.chord * sec0.camber.slope(xc)
+                 + fc * sec1.chord * sec1.camber.slope(xc)) / cc
         rows["cam"].append(np.arctan(slope))
+        rows["tilt"].append(np.full(nk, tilt))
         rows["strip"].append(np.full(nk, strip_offset + j))
-        behind = (f0 >= hinge - 1e-9) if hinge is not None else np.zeros(nk, bool)
+        if hinge is None:
+            frac = np.zeros(nk)
+        elif surface.split_at_hinge:
+            frac = (f0 >= hinge - 1e-9).astype(float)
+        else:  # AVL: the fraction of each panel behind the hinge
+            frac = 1.0 - np.clip((hinge - f0) / (f1e - f0), 0.0, 1.0)
+        behind = frac > 0.0
         rows["ctrl"].append(np.where(behind, control_offset + ctrl, -1))
+        rows["frac"].append(frac)
         hl = pl([hinge])[0] if hinge is not None else np.full(3, np.nan)
         hr = pr([hinge])[0] if hinge is not None else np.full(3, np.nan)
         rows["ha"].append(np.where(behind[:, None], hl, np.nan))
         rows["hb"].append(np.where(behind[:, None], hr, np.nan))
         strip_y.append(ym)
-        strip_w.append(yr - yl)
+        strip_w.append((f2 - f1) * (s_sec[k + 1] - s_sec[k]))
     out = {k: np.concatenate(v) for k, v in rows.items()}
     out["surface"] = np.full(out["a"].shape[0], si)
     return out, np.array(strip_y), np.array(strip_w)
@@ -414,5 +500,5 @@ def build_lattice(geometry: AircraftGeometry, *, use_symmetry: bool = True) -> L
         strip_width=np.concatenate(sw), strip_surface=np.concatenate(ss).astype(np.int64),
         surface_names=tuple(names), control_names=tuple(cnames),
         control_default=np.array(cdef, dtype=float), control_gain=np.array(cgain, dtype=float),
-        surface_reference=np.array(refs),
-        symmetric=symmetric)
+        surface_reference=np.array(refs), control_fraction=cat("frac"),
+        incidence_tilt=cat("tilt"), symmetric=symmetric)

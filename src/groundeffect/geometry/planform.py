@@ -16,7 +16,41 @@ import numpy as np
 from groundeffect.errors import GeometryError
 from groundeffect.validation import require_finite
 
+#: Spacing names of configuration files. A spacing may also be given as AVL's parameter, a
+#: number in [-3, 3] (0 uniform, 1 cosine, 2 sine fine at the start, -2 sine fine at the end,
+#: 3 uniform, fractions blend the neighbouring integers; see :func:`avl_spacing`).
 SPACINGS = ("cosine", "uniform")
+
+#: How a section's incidence (twist + the surface's incidence) enters the lattice:
+#: ``"rotate"`` rotates the chord lines (the panels follow the twist; our TOML rule),
+#: ``"normals"`` keeps the panels in the plane of the leading edges and tilts the normals by the
+#: incidence (AVL's rule, the default for ``.avl`` decks).
+INCIDENCE_RULES = ("rotate", "normals")
+
+#: Where the lattice puts its control points and vortices: ``"avl"`` (AVL's rules: spanwise the
+#: control point of a strip is at the middle of the strip in the spacing variable; chordwise
+#: edges, vortices and control points on one cosine grid, AVL's CSPACER) or ``"midpoint"`` (the
+#: classic rule: geometric middle of the strip, vortex at 1/4 and control point at 3/4 of each
+#: panel). ``"avl"`` converges faster in span and is the default.
+MESH_RULES = ("avl", "midpoint")
+
+
+def spacing_parameter(spacing, *, span_of_symmetric: bool = False) -> float:
+    """AVL's spacing parameter of a spacing name or number. ``"cosine"`` along the span of a
+    symmetric surface (described root to tip) is the half of a full-span cosine (AVL's -2,
+    fine at the tip, coarse at the root); elsewhere it is AVL's 1. ``"uniform"`` is 0."""
+    if isinstance(spacing, str):
+        if spacing == "uniform":
+            return 0.0
+        if spacing == "cosine":
+            return -2.0 if span_of_symmetric else 1.0
+        raise GeometryError(f"spacing {spacing!r} unknown; use {' or '.join(SPACINGS)} or "
+                            "AVL's parameter, a number in [-3, 3]")
+    p = float(spacing)
+    if not (np.isfinite(p) and -3.0 <= p <= 3.0):
+        raise GeometryError(f"spacing parameter {spacing!r} must be a number in [-3, 3] "
+                            "(AVL's Sspace/Cspace) or one of " + " or ".join(SPACINGS))
+    return p
 
 
 @dataclass(frozen=True)
@@ -114,7 +148,15 @@ class WingSection:
 class LiftingSurface:
     """A wing or horizontal tail: sections ordered by increasing y, controls, incidence [rad]
     (nose up, added to every section's twist, about each leading edge), lattice density
-    (``n_chord`` x ``n_span`` panels per half) and spacings (:data:`SPACINGS`)."""
+    (``n_chord`` x ``n_span`` panels per half) and spacings (:data:`SPACINGS` or AVL's
+    parameter, see :func:`spacing_parameter`).
+
+    ``span_intervals``: per section interval ``(n_strips, spacing)`` (AVL's per-SECTION Nspan
+    Sspace), one per interval; given, they replace ``n_span``/``span_spacing`` (``n_span`` must
+    then be their sum). ``incidence_rule``: :data:`INCIDENCE_RULES`. ``split_at_hinge``: a
+    control's hinge is a chordwise panel edge (True, our rule) or, as in AVL, the panels keep
+    their spacing and the panel across the hinge turns by the fraction of it behind the hinge.
+    ``mesh_rule``: :data:`MESH_RULES`."""
 
     name: str
     sections: tuple[WingSection, ...]
@@ -123,8 +165,12 @@ class LiftingSurface:
     incidence: float = 0.0
     n_chord: int = 8
     n_span: int = 20
-    chord_spacing: str = "cosine"
-    span_spacing: str = "cosine"
+    chord_spacing: str | float = "cosine"
+    span_spacing: str | float = "cosine"
+    span_intervals: tuple[tuple[int, str | float], ...] | None = None
+    incidence_rule: str = "rotate"
+    split_at_hinge: bool = True
+    mesh_rule: str = "avl"
 
     def __post_init__(self) -> None:
         if len(self.sections) < 2:
@@ -139,10 +185,32 @@ class LiftingSurface:
                                 f"(y >= 0), got y = {ys[0]:g} m")
         if self.n_chord < 1 or self.n_span < 1:
             raise GeometryError(f"surface {self.name!r}: n_chord and n_span must be >= 1")
-        for sp in (self.chord_spacing, self.span_spacing):
-            if sp not in SPACINGS:
-                raise GeometryError(f"surface {self.name!r}: spacing {sp!r} unknown; use "
-                                    f"{' or '.join(SPACINGS)}")
+        try:
+            for sp in (self.chord_spacing, self.span_spacing):
+                spacing_parameter(sp)
+            if self.span_intervals is not None:
+                if len(self.span_intervals) != len(self.sections) - 1:
+                    raise GeometryError(f"span_intervals has {len(self.span_intervals)} "
+                                        f"entries for {len(self.sections) - 1} section "
+                                        "intervals; give one (n_strips, spacing) per interval")
+                for n, sp in self.span_intervals:
+                    spacing_parameter(sp)
+                    if int(n) != n or n < 1:
+                        raise GeometryError(f"span_intervals: {n!r} strips; give a whole "
+                                            "number >= 1 per section interval")
+                total = int(sum(n for n, _ in self.span_intervals))
+                if total != self.n_span:
+                    raise GeometryError(f"n_span = {self.n_span} differs from the sum of "
+                                        f"span_intervals ({total}); give n_span = {total}")
+        except GeometryError as exc:
+            raise GeometryError(f"surface {self.name!r}: {exc}") from None
+        if self.incidence_rule not in INCIDENCE_RULES:
+            raise GeometryError(f"surface {self.name!r}: incidence_rule "
+                                f"{self.incidence_rule!r} unknown; use "
+                                f"{' or '.join(INCIDENCE_RULES)}")
+        if self.mesh_rule not in MESH_RULES:
+            raise GeometryError(f"surface {self.name!r}: mesh_rule {self.mesh_rule!r} unknown; "
+                                f"use {' or '.join(MESH_RULES)}")
         require_finite(f"surface {self.name!r} incidence", self.incidence)
 
     @property
