@@ -13,7 +13,8 @@ forces are F / (rho V^2) [m^2]; coefficients divide by q S_ref = S_ref / 2.
 - Boundary condition at each collocation point: (onset + induced) . n = 0, onset = x_hat -
   omega x (p - cg), omega = (0, q_hat / c_ref, 0) (nose-up pitch rate, q_hat = q c_ref / V).
 - Forces: Kutta–Joukowski on each bound segment, F = Gamma (V_local x (B - A)), with V_local the
-  FULL velocity at the segment midpoint (onset + every horseshoe, legs and images included).
+  FULL velocity at the segment's force point (at the strip's control-point station, AVL's rule;
+  :meth:`~groundeffect.geometry.lattice.Lattice.force_points`) (onset + every horseshoe, legs and images included).
   CL = sum F_z / q S, Cm = sum (r - cg) x F, y component, / (q S c_ref) (nose up positive).
 - Induced drag CDi from the Trefftz plane (far downstream, images included): each strip sheds
   2-D vortices +Gamma_s at its right and -Gamma_s at its left trailing-edge node (Gamma_s the
@@ -212,7 +213,7 @@ def assemble_vlm(geometry: AircraftGeometry, *, alpha: float, height: float | No
     placed = place_lattice(geometry, lattice, alpha=alpha, height=height, deflections=defl)
     ground = height is not None
     n = lattice.n_panels
-    mid = 0.5 * (placed.a + placed.b)
+    mid = lattice.force_points(placed.a, placed.b)
     refs = placed.to_ground(lattice.surface_reference)
     si = lattice.surface_index
     W = horseshoe_influence(np.concatenate([placed.collocation, mid, refs]), placed.a, placed.b,
@@ -279,7 +280,7 @@ def solve_vlm(geometry: AircraftGeometry, *, alpha: float, height: float | None,
 def _post(system: VLMSystem, gamma: np.ndarray, q_hat: float,
           defl_map: dict[str, float]) -> VLMSolution:
     placed, lat, g = system.placed, system.placed.lattice, system.geometry
-    mid = 0.5 * (placed.a + placed.b)
+    mid = lat.force_points(placed.a, placed.b)
     v_mid = onset_velocity(mid, placed.cg, q_hat, g.c_ref) + np.einsum("ijk,j->ik",
                                                                      system.W_mid, gamma)
     F = kutta_joukowski_forces(placed.a, placed.b, gamma, v_mid)

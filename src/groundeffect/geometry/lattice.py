@@ -83,6 +83,14 @@ class Lattice:
     control_gain: np.ndarray | None = None
     control_fraction: np.ndarray | None = None
     incidence_tilt: np.ndarray | None = None
+    bound_fraction: np.ndarray | None = None
+
+    def force_points(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Points (N, 3) on the bound segments a -> b (in any frame) where the Kutta-Joukowski
+        force acts and the velocity is taken: at the strip's control-point station (AVL's
+        rule; the midpoint when ``bound_fraction`` is None)."""
+        w = 0.5 if self.bound_fraction is None else self.bound_fraction[:, None]
+        return a + w * (b - a)
 
     @property
     def n_panels(self) -> int:
@@ -337,7 +345,7 @@ def _check_controls(surface: LiftingSurface) -> None:
 def _build_surface(surface: LiftingSurface, si: int, control_offset: int, strip_offset: int):
     _check_controls(surface)
     rows = {k: [] for k in ("corners", "a", "b", "an", "bn", "next", "col", "ng", "cd", "cam",
-                            "tilt", "area", "strip", "ctrl", "frac", "ha", "hb")}
+                            "tilt", "area", "strip", "ctrl", "frac", "ha", "hb", "bf")}
     strip_y, strip_w = [], []
     rule = surface.mesh_rule
     cp = spacing_parameter(surface.chord_spacing)
@@ -381,6 +389,7 @@ def _build_surface(surface: LiftingSurface, si: int, control_offset: int, strip_
         rows["next"].append(np.append(start + np.arange(1, nk), -1))
         w = (fc - f1) / (f2 - f1)
         rows["col"].append((1.0 - w) * pl(xc) + w * pr(xc))
+        rows["bf"].append(np.full(nk, w))
         cr = np.cross(c4[:, 2] - c4[:, 0], c4[:, 1] - c4[:, 3])
         crn = np.linalg.norm(cr, axis=1)
         rows["area"].append(0.5 * crn)
@@ -427,6 +436,7 @@ def _mirror(part: dict, n_strips: int) -> dict:
     m["ng"], m["cd"] = part["ng"] * f, part["cd"] * f
     m["ha"], m["hb"] = part["hb"] * f, part["ha"] * f
     m["strip"] = part["strip"] + n_strips
+    m["bf"] = 1.0 - part["bf"]  # a and b swap
     return m
 
 
@@ -501,4 +511,4 @@ def build_lattice(geometry: AircraftGeometry, *, use_symmetry: bool = True) -> L
         surface_names=tuple(names), control_names=tuple(cnames),
         control_default=np.array(cdef, dtype=float), control_gain=np.array(cgain, dtype=float),
         surface_reference=np.array(refs), control_fraction=cat("frac"),
-        incidence_tilt=cat("tilt"), symmetric=symmetric)
+        incidence_tilt=cat("tilt"), bound_fraction=cat("bf"), symmetric=symmetric)
