@@ -131,12 +131,19 @@ def test_symmetric_wing_gives_symmetric_gamma_and_halved_equals_full():
     np.testing.assert_allclose(half.span_ccl["wing"], full.span_ccl["wing"], rtol=1e-9)
 
 
-def test_trefftz_drag_equals_near_field_drag_for_a_flat_wing():
+@pytest.mark.parametrize("mesh_rule, rel", [("midpoint", 0.01), ("avl", 0.02)])
+def test_trefftz_drag_equals_near_field_drag_for_a_flat_wing(mesh_rule, rel):
     """Two ways to the induced drag of the same lattice: Kutta–Joukowski on the bound segments
     with the full local velocity, and the Trefftz plane. For a flat planar wing at small
-    alpha they agree to 1 %."""
-    r = solve_vlm(rectangular(n_span=40), alpha=ALPHA, height=None)
-    assert r.CD_near_field == pytest.approx(r.CDi, rel=0.01)
+    alpha they agree to 1 % with the velocity at the segment midpoints (the classic rule),
+    2 % at AVL's force points (the control-point station, off the middle of a cosine strip;
+    measured 1.7 %)."""
+    import dataclasses
+
+    g = rectangular(n_span=40)
+    g = dataclasses.replace(g, surfaces=(dataclasses.replace(g.wing, mesh_rule=mesh_rule),))
+    r = solve_vlm(g, alpha=ALPHA, height=None)
+    assert r.CD_near_field == pytest.approx(r.CDi, rel=rel)
     assert r.CD == r.CDi
 
 
@@ -156,3 +163,24 @@ def test_elevator_down_adds_tail_lift_and_pitches_nose_down():
                    control_deflections={"elevator": np.radians(5.0)})
     assert rd.CL_surface["tail"] > r0.CL_surface["tail"]
     assert rd.Cm < r0.Cm  # trailing-edge-down elevator: nose down
+
+
+def test_avl_control_point_rule_converges_faster_than_the_midpoint_rule():
+    """tools/mesh_convergence.py (the table in docs/vlm_solver.md): on the flat AR 10 wing with
+    sine spacing the midpoint rule converges at first order (its error halves with each
+    doubling of the strips), while AVL's rule (control point in the middle of the strip in the
+    spacing variable) is within 0.02 % of the 160-strip value already at 10 strips."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+    from mesh_convergence import lift_slope
+
+    ref = lift_slope(160, "avl")
+    avl = np.array([lift_slope(n, "avl") for n in (10, 20, 40)])
+    mid = np.array([lift_slope(n, "midpoint") for n in (10, 20, 40)])
+    assert np.all(np.abs(avl / ref - 1) < 2e-4)
+    err = mid / ref - 1
+    assert np.all(err > 1e-3)
+    ratio = err[:-1] / err[1:]
+    assert np.all((ratio > 1.8) & (ratio < 2.2)), ratio  # first order

@@ -57,7 +57,7 @@ def test_image_solution_equals_explicit_mirror_wing_in_free_air():
     gam = solve_circulation(W, n2, onset_velocity(col2, p.cg, 0.0, g.c_ref))
     np.testing.assert_allclose(gam[:n], img.Gamma, rtol=1e-10, atol=1e-13)
     np.testing.assert_allclose(gam[n:], -img.Gamma, rtol=1e-10, atol=1e-13)
-    mid = 0.5 * (p.a + p.b)
+    mid = p.lattice.force_points(p.a, p.b)  # where the solver takes the velocity
     Wm = horseshoe_influence(mid, a2, b2, an2, bn2, nxt2, mirror_y=True, ground=False)
     v = onset_velocity(mid, p.cg, 0.0, g.c_ref) + np.einsum("ijk,j->ik", Wm, gam)
     CL = 2 * kutta_joukowski_forces(p.a, p.b, gam[:n], v)[:, 2].sum() / (0.5 * g.S_ref)

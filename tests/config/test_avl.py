@@ -64,7 +64,7 @@ def test_paper_aircraft_avl_has_ground_plane():
     assert g.wing.sections[0].camber.name.upper().replace(" ", "") == "NACA2412"
     assert g.tails[0].sections[0].x_le == pytest.approx(17.8051)
     assert g.tails[0].sections[0].z_le == pytest.approx(5.0)
-    assert g.x_cg == pytest.approx(2.309)
+    assert g.x_cg == pytest.approx(2.239)
     # tail volume from the geometry: S_t l_t / (S c) with l_t between the quarter chords
     S_t = 2 * 9.4491 * 3.7796
     l_t = 17.8051 + 3.7796 / 4 - 1.25

@@ -89,8 +89,11 @@ def test_lift_and_drag_slopes_fall_near_the_ground_as_in_table_A1(vlm, paper):
         assert np.all(np.diff(col(table, "CD_alpha")) < 0)
         assert np.all(col(table, "CD_z") > 0)
         assert np.all(np.diff(col(table, "CD_z")) > 0)
-    # free-air-like C_Lalpha of a tailed AR 10 wing, both within 5 % of each other
-    assert col(vlm.table, "CL_alpha")[0] == pytest.approx(col(paper, "CL_alpha")[0], rel=0.05)
+    # free-air-like C_Lalpha of a tailed AR 10 wing, within 6 % of each other: the converged
+    # thin lattice (AVL's mesh rule, docs/vlm_solver.md) is 5.2 % below the paper's panel
+    # method, which has the 12 % thick sections' higher lift slope; the old midpoint rule's
+    # +1.1 % mesh error at 16 strips per half had brought it within 3.3 %
+    assert col(vlm.table, "CL_alpha")[0] == pytest.approx(col(paper, "CL_alpha")[0], rel=0.06)
 
 
 def test_pitch_stiffens_and_nose_down_moment_grows_near_the_ground(vlm, paper):
@@ -122,7 +125,7 @@ def test_hs_positive_above_CL_1_3_near_the_ground(paper_aircraft, vlm):
     Checked at z = 1 over C_L = 1.3 .. 2.1 with the elevator at its z = 1 trim setting."""
     z1 = [h for h in vlm.heights if h.z == 1.0][0]
     g = with_deflection(paper_aircraft.geometry, "elevator", z1.trim.deflection)
-    sw = sweep_alpha(g, alphas=np.radians([3.5, 8.5, 11.0]), heights=[1.0], with_hs=True)
+    sw = sweep_alpha(g, alphas=np.radians([3.5, 8.5, 11.5]), heights=[1.0], with_hs=True)
     assert sw.CL[0, 0] < 1.35 and sw.CL[0, -1] > 2.0
     assert np.all(sw.HS[0] > 0)
     assert np.all(np.diff(sw.HS[0]) > 0)   # and more so at higher C_L

@@ -20,7 +20,7 @@ def test_wig_example_is_stable_in_height_at_cruise_and_not_above():
         aircraft.geometry.b_ref ** 2 / aircraft.geometry.S_ref)
     table = solve_vlm_derivatives(aircraft, heights=[1.0, 0.5]).table
     hs = dict(zip(table.z.tolist(), table.HS.tolist()))
-    assert hs[0.5] < 0 < hs[1.0]          # the comment's table: -0.078 and 0.013
-    assert hs[0.5] == pytest.approx(-0.078, abs=0.005)
+    assert hs[0.5] < 0 < hs[1.0]          # the comment's table: -0.068 and 0.015
+    assert hs[0.5] == pytest.approx(-0.068, abs=0.005)
     # the low aspect ratio: lift rises toward the ground at constant alpha (C_Lz < 0)
     assert table.value("CL_z", 0.5) < 0
