@@ -36,7 +36,7 @@ def test_circular_wing_lift_slope_against_the_exact_lifting_surface_value():
     """The circular wing (A = 4/pi) is the one planform with an exact lifting-surface
     solution: CL_alpha = 1.790 per rad (Kinner 1937, confirmed by Jordan 1973; quoted from
     memory, see docs/vlm_solver.md). Tolerance 1 % (the 80-edge polygonal planform
-    and the 8 x 40 lattice; measured 1.8038, 0.8 % high)."""
+    and the 8 x 40 lattice; measured 1.7917, 0.1 % high)."""
     g = circular()
     r = solve_vlm(g, alpha=np.radians(1.0), height=None)
     # coefficients on the true disc area pi (the polygon's area differs by 6e-5)
@@ -73,7 +73,7 @@ def test_rectangular_lift_slope_against_tucks_lifting_surface_value(AR):
 def test_rectangular_wing_tends_to_lifting_line_theory_at_large_aspect_ratio():
     """Lifting-line theory is the A -> infinity limit of lifting-surface theory, with an error
     of order 1/A for rectangular wings: (CL_alpha_LL - CL_alpha_VLM) * A stays nearly constant
-    (measured 0.374, 0.370, 0.368 for A = 10, 20, 40) and at A = 40 they agree within 1.5 %
+    (measured 0.434, 0.411, 0.397 for A = 10, 20, 40) and at A = 40 they agree within 1.5 %
     (measured 0.9 %)."""
     rel = {}
     for AR in (10.0, 20.0, 40.0):

@@ -26,7 +26,7 @@ def test_cambered_wing_tends_to_the_sections_zero_lift_angle():
     """Thin-airfoil theory: a parabolic mean line of camber m has alpha_L0 = -2 m. Lifting-line
     theory keeps it for an untwisted wing at any aspect ratio; a lifting surface departs from
     it near the tips (their edges carry chordwise vorticity). Measured: the departure falls
-    with A at an observed order between 1 and 2 (measured -4.1, -1.6, -0.52 % of m at A = 10,
+    with A at an observed order between 1 and 2 (measured -4.4, -1.8, -0.64 % of m at A = 10,
     20, 40) and is below 1 % of m at A = 40."""
     m = 0.04
     shift = {}
@@ -158,7 +158,7 @@ def test_wake_core_smooths_a_tail_crossing_the_wing_wake():
     """A tail 0.3 c above the wing chord plane, 3.75 c behind the wing's trailing edge, passes
     through the wing's flat wake near alpha = 4.6 deg. With a vanishing core the tail's C_m
     has a spike there (largest second difference over alpha = -2 .. 8 deg in 0.25 deg steps:
-    159 times the median); a 0.05 c core on the wing's free legs, acting on the tail only,
+    93 times the median); a 0.05 c core on the wing's free legs, acting on the tail only,
     removes it (5 times), leaves the wing alone exactly unchanged and the tail's C_m away from
     the crossing within 1 %."""
     wing = LiftingSurface("wing", (WingSection(0.0, 1.0, 0.0), WingSection(3.0, 1.0, 0.0)),
