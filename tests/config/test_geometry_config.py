@@ -133,3 +133,23 @@ def test_check_surfaces_apart_direct():
                         "geometry": {"h_cg": 0.25}})
     with pytest.raises(GeometryError):
         check_surfaces_apart((g.wing, g.wing))
+
+
+def test_spacing_may_be_avl_parameter(tmp_path):
+    """A spacing is a name or AVL's parameter in [-3, 3]; "cosine" on a half span is AVL's -2,
+    so the two spellings build the same lattice."""
+    from groundeffect.config import load_aircraft
+    from groundeffect.config.loader import default_config_path
+    from groundeffect.errors import ConfigError
+    from groundeffect.geometry.lattice import build_lattice
+
+    text = default_config_path().read_text()
+    assert text.count("n_span = 16\n") == 1
+    p = tmp_path / "a.toml"
+    p.write_text(text.replace("n_span = 16\n", "n_span = 16\nspan_spacing = -2.0\n"))
+    a, b = load_aircraft(p).geometry, load_aircraft(None).geometry
+    assert a.wing.span_spacing == -2.0
+    np.testing.assert_array_equal(build_lattice(a).collocation, build_lattice(b).collocation)
+    p.write_text(text.replace("n_span = 16\n", "n_span = 16\nspan_spacing = 3.5\n"))
+    with pytest.raises(ConfigError, match=r"span_spacing.*3\.5.*\[-3, 3\]"):
+        load_aircraft(p)

@@ -177,10 +177,14 @@ def _surface(path, name: str, table: Any, base_dir: Path | None) -> LiftingSurfa
             lattice[key] = _int(path, f"{name}.{key}", table[key])
     for key in ("chord_spacing", "span_spacing"):
         if key in table:
-            if table[key] not in SPACINGS:
-                raise ConfigError(f"{_where(path, name + '.' + key)} = {table[key]!r} is unknown; "
-                                  f"use {' or '.join(repr(s) for s in SPACINGS)}")
-            lattice[key] = table[key]
+            v = table[key]
+            number = isinstance(v, (int, float)) and not isinstance(v, bool)
+            if not (v in SPACINGS if isinstance(v, str) else
+                    number and math.isfinite(v) and -3.0 <= v <= 3.0):
+                raise ConfigError(f"{_where(path, name + '.' + key)} = {v!r} is unknown; "
+                                  f"use {' or '.join(repr(s) for s in SPACINGS)} or AVL's "
+                                  "spacing parameter, a number in [-3, 3]")
+            lattice[key] = float(v) if number else v
     try:
         return LiftingSurface(
             name=name, sections=tuple(sections), controls=controls, symmetric=symmetric,
