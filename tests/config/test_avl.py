@@ -19,8 +19,11 @@ def test_glider_hand_computed():
     info = a.raw["avl"]
     assert (g.S_ref, g.c_ref, g.b_ref, g.x_cg, g.z_cg) == (10.5, 0.7, 15.0, 0.30, 0.0)
     assert info["CDp"] == 0.012 and info["ground_height_m"] is None
-    assert info["ignored_surfaces"] == ["Fin"]          # vertical: no load in symmetric flight
-    wing, stab = g.surfaces
+    # the fin is kept (it was once dropped): in the plane y = 0, not duplicated
+    assert info["ignored_surfaces"] == [] and info["centreline_surfaces"] == ["Fin"]
+    wing, stab, fin = g.surfaces
+    assert fin.vertical and not fin.symmetric and fin.area() == 0.0
+    assert [(s.y, s.z_le, s.chord) for s in fin.sections] == [(0.0, 0.0, 0.8), (0.0, 1.1, 0.5)]
     assert wing.name == "Wing" and stab.name == "Stab"
     # wing: two trapezoids per half, (0.9 + 0.7)/2 * 4 + (0.7 + 0.4)/2 * 3.5 = 5.125 m^2
     assert wing.area() == pytest.approx(2 * 5.125)

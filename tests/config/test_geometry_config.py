@@ -153,3 +153,33 @@ def test_spacing_may_be_avl_parameter(tmp_path):
     p.write_text(text.replace("n_span = 16\n", "n_span = 16\nspan_spacing = 3.5\n"))
     with pytest.raises(ConfigError, match=r"span_spacing.*3\.5.*\[-3, 3\]"):
         load_aircraft(p)
+
+
+def test_fin_and_endplates_tables(tmp_path):
+    """[endplates] puts flat vertical plates on the wing tips (the tip height a strip edge);
+    [fin] is a vertical surface (not mirrored by default); both reach the lattice."""
+    from groundeffect.aero3d import solve_vlm
+    from groundeffect.config import load_aircraft
+    from groundeffect.config.loader import default_config_path
+
+    text = default_config_path().read_text()
+    extra = ("\n[endplates]\nheight_m = 1.0\ndepth_m = 0.5\n\n[fin]\nx_m = 16.0\n"
+             "sections = [ { y_m = 0.0, chord_m = 4.0, x_le_m = 0.0, z_le_m = 0.0 },\n"
+             "             { y_m = 0.0, chord_m = 3.0, x_le_m = 1.0, z_le_m = 5.0 } ]\n")
+    p = tmp_path / "ep.toml"
+    p.write_text(text + extra)
+    g = load_aircraft(p).geometry
+    names = [s.name for s in g.surfaces]
+    assert names == ["wing", "tail", "fin", "endplates"]
+    ep = g.surfaces[3]
+    assert ep.vertical and ep.symmetric
+    assert [(s.y, s.z_le, s.chord) for s in ep.sections] == [(25.0, -0.5, 5.0), (25.0, 0.0, 5.0),
+                                                            (25.0, 1.0, 5.0)]
+    assert g.surfaces[2].vertical and not g.surfaces[2].symmetric
+    base = load_aircraft(None).geometry
+    a = np.radians(6.0)
+    with_plates = solve_vlm(g, alpha=a, height=5.0)
+    assert with_plates.CL > solve_vlm(base, alpha=a, height=5.0).CL * 1.01
+    p.write_text(text + "\n[endplates]\nheight_m = -1.0\n")
+    with pytest.raises(ConfigError, match=r"\[endplates\] height_m = -1"):
+        load_aircraft(p)

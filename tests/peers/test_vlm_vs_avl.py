@@ -98,6 +98,14 @@ def _cases(tmp: Path) -> dict[str, tuple[Path, float]]:
         _one_component((EXAMPLES / "paper_aircraft.avl").read_text()), "0 0 0"), 0.0)
     put("glider_flat", _flat_sections(_one_component((EXAMPLES / "glider.avl").read_text())),
         0.0)
+    # vertical surfaces: endplates on the tips, twin fins and a centreline ventral fin
+    endplates = (DECKS / "endplate_wing.avl").read_text()
+    put("endplates", endplates, 0.0)
+    put("endplates_ground", _header(endplates, "0 1 -0.4"), 0.0)
+    put("endplates_off", re.sub(r"SURFACE\nEndplate.*", "", endplates, flags=re.S), 0.0)
+    fins = (DECKS / "twin_fins.avl").read_text()
+    put("twin_fins", fins, 0.0)
+    put("twin_fins_ground", _header(fins, "0 1 -0.6"), 0.0)
     return cases
 
 
@@ -116,7 +124,8 @@ def compared(tmp_path_factory):
 @pytest.mark.parametrize("name", [f"rect_S{s:+g}_C{c:+g}" for s, c in SPACINGS]
                          + ["tip_to_root", "cranked", "cranked_ground", "rect_incidence_ground",
                             "wing_high_tail", "paper_aircraft", "paper_aircraft_free",
-                            "glider_flat"])
+                            "glider_flat", "endplates", "endplates_ground", "endplates_off",
+                            "twin_fins", "twin_fins_ground"])
 def test_lattice_reproduces_avl_on_the_same_deck(compared, name):
     ours, ref, _ = compared[name]
     assert ours.CL == pytest.approx(ref["CL"], rel=REL), (name, ours.CL, ref["CL"])
@@ -137,3 +146,30 @@ def test_spacings_change_the_answer(compared):
     them), so agreeing with each one tests the spacing rule, not a common answer."""
     cl = [compared[f"rect_S{s:+g}_C+1"][1]["CL"] for s in (1.0, 2.0, -2.0, 0.5)]
     assert max(cl) / min(cl) - 1 > 10 * REL
+
+
+def test_endplates_are_solved_and_matter(compared):
+    """The endplates (vertical, on the tips, mirrored, with ground images) are in the lattice,
+    carry a side load, and raise the lift by far more than the tolerance (AVL and we agree on
+    both decks, so on the endplates' effect)."""
+    on, ref_on, info = compared["endplates"]
+    off, ref_off, _ = compared["endplates_off"]
+    assert "Endplate" in on.lattice.surface_names
+    assert ref_on["CL"] / ref_off["CL"] - 1 > 0.05
+    assert on.CL / off.CL - 1 == pytest.approx(ref_on["CL"] / ref_off["CL"] - 1, rel=1e-3)
+    ground, _, ginfo = compared["endplates_ground"]
+    assert ginfo["ground_height_m"] == pytest.approx(0.4) and ground.CL > 1.2 * on.CL
+    m = on.lattice.surface_index == on.lattice.surface_names.index("Endplate")
+    assert abs(on.lattice.normal_geometric[m, 1]).min() > 0.999   # normals along y
+    assert abs(on.Gamma[m]).max() > 0.1 * abs(on.Gamma).max()     # loaded
+
+
+def test_centreline_fin_carries_no_load_in_symmetric_flight(compared):
+    """A fin in the plane y = 0 is solved (both halves) and, by symmetry, carries nothing."""
+    fins, _, info = compared["twin_fins"]
+    assert info["centreline_surfaces"] == ["Ventral"] and not fins.lattice.symmetric
+    lat = fins.lattice
+    ventral = lat.surface_index == lat.surface_names.index("Ventral")
+    twin = lat.surface_index == lat.surface_names.index("Fins")
+    assert abs(fins.Gamma[ventral]).max() < 1e-12 * abs(fins.Gamma).max()
+    assert abs(fins.Gamma[twin]).max() > 0.01 * abs(fins.Gamma).max()

@@ -21,12 +21,17 @@ as metres):
   listed in ``Aircraft.raw["avl"]["ignored_controls"]`` as ``surface.control``. ``COMPONENT``/``INDEX``, ``NOWAKE``, ``NOALBE``, ``NOLOAD``,
   ``CLAF``, ``CDCL``, ``DESIGN`` and ``BODY`` blocks are read and ignored (the vortex lattice
   here has no bodies and no profile-drag polar).
-- Spacing: AVL's 1 (cosine) -> ``"cosine"``, 0 and 3 (uniform) -> ``"uniform"``, 2 (sine) ->
-  ``"cosine"`` (nearest spacing the lattice offers); counts are honoured exactly: ``Nspan`` of
-  the surface, else the sum of the sections' ``Nspan``.
-- Vertical surfaces (sections at one y, spread in z: fins) are left out: in symmetric flight a
-  fin in the plane of symmetry carries no load. Their names are listed in
-  ``Aircraft.raw["avl"]["ignored_surfaces"]``.
+- Spacing and counts as AVL defines them (:mod:`groundeffect.geometry.spacing`): Cspace and
+  Sspace kept with sign and fractional blends; ``Nspan Sspace`` of the surface, else each
+  SECTION's for its interval (``LiftingSurface.span_intervals``). The lattice takes AVL's rules
+  for ``.avl`` input: Ainc tilts the normals (``incidence_rule="normals"``) and control
+  panels keep their spacing across the hinge (``split_at_hinge=False``).
+- Vertical surfaces (sections at one y, spread in z: fins, endplates) are kept and solved
+  with their ground images. A surface in the plane y = 0 (a centreline fin) is its own mirror
+  image and is not duplicated (``Aircraft.raw["avl"]["centreline_surfaces"]``); in symmetric
+  flight it carries no load, but its presence makes the lattice solve both halves. Controls
+  on surfaces with vertical parts (rudders) have no effect in symmetric flight and are left
+  out (``ignored_controls``). ``ignored_surfaces`` stays empty (kept for callers).
 
 The surface of largest planform area is the wing; the others are tails.
 
@@ -271,13 +276,16 @@ def _build_surface(path: Path, s: dict, iysym: bool) -> LiftingSurface | None:
                               "between -90 and 90 deg; give it in degrees")
     ys = np.array([p[1] for p in pts])
     zs = np.array([p[2] for p in pts])
-    if np.ptp(ys) < 1e-6 * max(np.ptp(zs), 1e-12) or np.ptp(ys) == 0.0:
-        return None  # a fin: no load in symmetric flight
-    order = np.argsort(ys) if ys[-1] < ys[0] else np.arange(len(ys))
-    if np.any(np.diff(ys[order]) <= 0):
+    order = np.arange(len(ys))[::-1] if ys[-1] < ys[0] else np.arange(len(ys))
+    if np.any(np.diff(ys[order]) < 0) or np.any(
+            np.hypot(np.diff(ys[order]), np.diff(zs[order])) <= 0):
         raise ConfigError(f"{path}: surface {s['name']!r}: section Yle = {ys.tolist()} must be "
-                          "monotonic along the span (root to tip)")
-    symmetric = iysym or s["ydup"] is not None
+                          "monotonic along the span (root to tip) and consecutive sections "
+                          f"apart in y or z (Zle = {zs.tolist()})")
+    # a surface in the plane y = 0 (a centreline fin) is its own mirror image: not duplicated
+    centreline = bool(np.all(np.abs(ys) <= 1e-9))
+    s["centreline"] = centreline
+    symmetric = (iysym or s["ydup"] is not None) and not centreline
     if s["ydup"] is not None and abs(s["ydup"]) > 1e-12:
         raise ConfigError(f"{path}: surface {s['name']!r}: YDUPLICATE {s['ydup']:g}: only "
                           "duplication about y = 0 is supported")
@@ -298,6 +306,10 @@ def _build_surface(path: Path, s: dict, iysym: bool) -> LiftingSurface | None:
         for cname, *_ in secs[k]["controls"]:
             if cname not in names:
                 names.append(cname)
+    if names and np.any(np.diff(ys[order]) == 0):
+        # a rudder on a fin or endplate: no effect in symmetric flight
+        s.setdefault("ignored_controls", []).extend(names)
+        names = []
     ordered = [secs[k] for k in order]
     for cname in names:
         idx = [i for i, sec in enumerate(ordered) if any(c[0] == cname for c in sec["controls"])]
@@ -406,13 +418,9 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
             raise ConfigError(f"{p}: line {lineno}: expected SURFACE or BODY, got {line!r}")
     surfaces, ignored, ignored_controls = [], [], []
     for s in raw_surfaces:
-        built = _build_surface(p, s, int(iysym) == 1)
-        if built is None:
-            ignored.append(s["name"])
-        else:
-            surfaces.append(built)
-            ignored_controls += [f"{s['name']}.{c}" for c in s.get("ignored_controls", [])]
-    if not surfaces:
+        surfaces.append(_build_surface(p, s, int(iysym) == 1))
+        ignored_controls += [f"{s['name']}.{c}" for c in s.get("ignored_controls", [])]
+    if not surfaces or max(srf.area() for srf in surfaces) <= 0.0:
         raise ConfigError(f"{p}: no horizontal lifting surface found; the file needs a wing")
     surfaces.sort(key=lambda srf: -srf.area())
     try:
@@ -429,7 +437,8 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
                               f"(height {ground:g}); set Zsym below the wing")
     info = {"title": title, "Mach": mach, "iYsym": int(iysym), "iZsym": int(izsym),
             "Zsym": zsym, "CDp": cdp, "Yref": yref, "ground_height_m": ground,
-            "ignored_surfaces": ignored, "ignored_controls": ignored_controls}
+            "ignored_surfaces": ignored, "ignored_controls": ignored_controls,
+            "centreline_surfaces": [s["name"] for s in raw_surfaces if s.get("centreline")]}
     return geometry, info
 
 

@@ -47,7 +47,9 @@ from groundeffect.geometry.planform import (SPACINGS, AircraftGeometry, CamberLi
                                             ControlSurface, LiftingSurface, WingSection)
 
 #: Geometry tables this parser reads.
-GEOMETRY_TABLES = ("geometry", "wing", "tail")
+GEOMETRY_TABLES = ("geometry", "wing", "tail", "fin", "endplates")
+
+_ENDPLATE_KEYS = {"height_m", "depth_m", "chord_m", "x_le_m", "n_chord", "n_span"}
 
 #: Number of points at which an airfoil's mean line is sampled.
 CAMBER_POINTS = 41
@@ -161,10 +163,17 @@ def _surface(path, name: str, table: Any, base_dir: Path | None) -> LiftingSurfa
             twist=_angle(path, f"{key}.twist_deg", s.get("twist_deg", 0.0)),
             camber=cambers[af]))
     ys = [s.y for s in sections]
-    if any(b <= a for a, b in zip(ys[:-1], ys[1:])):
+    zs = [s.z_le for s in sections]
+    if name != "fin" and any(b <= a for a, b in zip(ys[:-1], ys[1:])):
         raise ConfigError(f"{_where(path, name + '.sections')}: y_m = {ys} must increase "
-                          "strictly from root to tip (a span must be > 0)")
-    symmetric = table.get("symmetric", True)
+                          "strictly from root to tip (a span must be > 0; vertical surfaces go "
+                          "in [fin] or [endplates])")
+    if any(b < a for a, b in zip(ys[:-1], ys[1:])) or any(
+            (y1, z1) == (y0, z0) for y0, z0, y1, z1 in zip(ys[:-1], zs[:-1], ys[1:], zs[1:])):
+        raise ConfigError(f"{_where(path, name + '.sections')}: y_m = {ys} must not decrease "
+                          "from root to tip and each section must move in y_m or z_le_m (equal "
+                          "y_m with rising or falling z_le_m is a vertical part, e.g. a fin)")
+    symmetric = table.get("symmetric", name != "fin")
     if not isinstance(symmetric, bool):
         raise ConfigError(f"{_where(path, name + '.symmetric')} must be true or false")
     if symmetric and ys[0] < 0:
@@ -192,6 +201,35 @@ def _surface(path, name: str, table: Any, base_dir: Path | None) -> LiftingSurfa
             **lattice)
     except GeometryError as exc:
         raise ConfigError(f"{path}: [{name}]: {exc}") from None
+
+
+def _endplates(path, table: Any, wing: LiftingSurface) -> LiftingSurface:
+    """Flat vertical plates on the wing tips (mirrored with a symmetric wing): from
+    ``depth_m`` below to ``height_m`` above the tip's leading edge, chord and leading-edge x
+    those of the tip unless given."""
+    if not isinstance(table, dict):
+        raise ConfigError(f"{_where(path, 'endplates')} must be a table [endplates], got "
+                          f"{table!r}")
+    _reject_unknown(path, "[endplates]", table, _ENDPLATE_KEYS)
+    tip = wing.sections[-1]
+    up = _num(path, "endplates.height_m", table.get("height_m", 0.0))
+    down = _num(path, "endplates.depth_m", table.get("depth_m", 0.0))
+    if up < 0 or down < 0 or up + down <= 0:
+        raise ConfigError(f"{path}: [endplates] height_m = {up:g}, depth_m = {down:g}: give "
+                          "non-negative extents above and below the tip, not both 0")
+    chord = _num(path, "endplates.chord_m", table.get("chord_m", tip.chord), positive=True)
+    x_le = _num(path, "endplates.x_le_m", table.get("x_le_m", tip.x_le))
+    lattice = {k: _int(path, f"endplates.{k}", table[k]) for k in ("n_chord", "n_span")
+               if k in table}
+    lattice.setdefault("n_chord", wing.n_chord)
+    lattice.setdefault("n_span", 8)
+    zs = [z for z in (tip.z_le - down, tip.z_le, tip.z_le + up) if z != tip.z_le] + [tip.z_le]
+    secs = tuple(WingSection(y=tip.y, chord=chord, x_le=x_le, z_le=z) for z in sorted(set(zs)))
+    try:  # the tip is a section (a strip edge where the plate meets the wing)
+        return LiftingSurface(name="endplates", sections=secs, symmetric=wing.symmetric,
+                              span_spacing=1.0, **lattice)
+    except GeometryError as exc:
+        raise ConfigError(f"{path}: [endplates]: {exc}") from None
 
 
 def _controls(path, name: str, table: dict, ys: list[float]) -> tuple[ControlSurface, ...]:
@@ -255,6 +293,9 @@ def check_surfaces_apart(surfaces, *, where: str = "") -> None:
     prefix = f"{where}: " if where else ""
     for i, a in enumerate(surfaces):
         for b in surfaces[i + 1:]:
+            if a.vertical or b.vertical:  # a fin or endplate: no planform to overlap
+                continue
+
             def yr(s):
                 ys = [sec.y for sec in s.sections]
                 return (-ys[-1], ys[-1]) if s.symmetric else (ys[0], ys[-1])
@@ -294,6 +335,10 @@ def parse_geometry(tables: dict, *, path: Path | str = "<config>") -> AircraftGe
     surfaces = [wing]
     if "tail" in tables:
         surfaces.append(_surface(path, "tail", tables["tail"], base_dir))
+    if "fin" in tables:
+        surfaces.append(_surface(path, "fin", tables["fin"], base_dir))
+    if "endplates" in tables:
+        surfaces.append(_endplates(path, tables["endplates"], wing))
     ref = tables.get("geometry", {})
     if not isinstance(ref, dict):
         raise ConfigError(f"{_where(path, 'geometry')} must be a table [geometry], got {ref!r}")

@@ -312,7 +312,11 @@ def _chordwise(n: int, spacing: float, rule: str):
 
 
 def _surface_reference(surface: LiftingSurface) -> np.ndarray:
+    """The mean quarter-chord point: (x_le,mac + c_mac/4, y of the chord centroid, z_le,mac);
+    for a vertical surface y is its own and z the chord centroid's."""
     mac, x_le, z_le = surface.mean_aerodynamic_chord()
+    if surface.vertical:
+        return np.array([x_le + 0.25 * mac, surface.sections[0].y, z_le])
     num = den = 0.0
     for s0, s1 in zip(surface.sections[:-1], surface.sections[1:]):
         dy = s1.y - s0.y

@@ -177,12 +177,27 @@ class LiftingSurface:
             raise GeometryError(f"surface {self.name!r} needs at least 2 sections, got "
                                 f"{len(self.sections)}")
         ys = np.array([s.y for s in self.sections])
-        if np.any(np.diff(ys) <= 0):
-            raise GeometryError(f"surface {self.name!r}: section y must increase strictly, got "
-                                f"{ys.tolist()}; the span must be > 0")
+        zs = np.array([s.z_le for s in self.sections])
+        if np.any(np.diff(ys) < 0) or np.any(np.hypot(np.diff(ys), np.diff(zs)) <= 0):
+            raise GeometryError(f"surface {self.name!r}: sections must run root to tip with y "
+                                f"never decreasing and each step moving in y or z, got y = "
+                                f"{ys.tolist()}, z = {zs.tolist()}; the span must be > 0")
         if self.symmetric and ys[0] < -1e-12:
             raise GeometryError(f"surface {self.name!r} is symmetric: describe the right half "
                                 f"(y >= 0), got y = {ys[0]:g} m")
+        if self.symmetric and np.all(np.abs(ys) <= 1e-12):
+            raise GeometryError(f"surface {self.name!r} lies in the plane y = 0 (a centreline "
+                                "fin), which is its own mirror image; set symmetric = false")
+        vertical = np.diff(ys) == 0
+        if np.any(vertical) and self.controls:
+            raise GeometryError(f"surface {self.name!r}: controls on a surface with vertical "
+                                "parts (fins, endplates) are not supported (a rudder has no "
+                                "effect in symmetric flight); remove them")
+        if (np.any(vertical) and self.incidence_rule == "rotate"
+                and (self.incidence != 0.0 or any(sec.twist != 0.0 for sec in self.sections))):
+            raise GeometryError(f"surface {self.name!r}: twist or incidence on a surface with "
+                                "vertical parts would rotate its chords about the y axis; give "
+                                "0 (toe angles are not supported)")
         if self.n_chord < 1 or self.n_span < 1:
             raise GeometryError(f"surface {self.name!r}: n_chord and n_span must be >= 1")
         try:
@@ -226,16 +241,22 @@ class LiftingSurface:
         a = float(np.sum(0.5 * (cs[1:] + cs[:-1]) * np.diff(ys)))
         return 2.0 * a if self.symmetric else a
 
+    @property
+    def vertical(self) -> bool:
+        """True when the surface has no extent in y (a fin, an endplate)."""
+        return self.sections[-1].y - self.sections[0].y <= 0.0
+
     def mean_aerodynamic_chord(self) -> tuple[float, float, float]:
         """(MAC [m], x of its leading edge [m], z of its leading edge [m]), for linearly
-        varying chord and leading edge between sections."""
+        varying chord and leading edge between sections: the planform MAC (weights dy); for a
+        vertical surface (a fin, an endplate) the MAC over its height (weights |dz|)."""
         num = xnum = znum = den = 0.0
         for a, b in zip(self.sections[:-1], self.sections[1:]):
             ts = np.linspace(0.0, 1.0, 65)
             c = a.chord + ts * (b.chord - a.chord)
             x = a.x_le + ts * (b.x_le - a.x_le)
             zz = a.z_le + ts * (b.z_le - a.z_le)
-            dy = b.y - a.y
+            dy = abs(b.z_le - a.z_le) if self.vertical else b.y - a.y
             num += np.trapezoid(c * c, ts) * dy
             xnum += np.trapezoid(c * x, ts) * dy
             znum += np.trapezoid(c * zz, ts) * dy
