@@ -172,3 +172,18 @@ def test_a_lattice_too_large_to_solve_is_refused_before_memory_runs_out():
     half = LiftingSurface("wing", wing.sections, n_chord=8, n_span=MAX_UNKNOWNS // 8)
     g = AircraftGeometry((half,), S_ref=6.0, c_ref=1.0, b_ref=6.0, x_cg=0.25)
     assert build_lattice(g).n_panels == MAX_UNKNOWNS
+
+
+def test_ground_check_sees_the_true_twisted_section_under_avls_rule():
+    """Under AVL's rule the panels stay flat and the incidence tilts the normals; the ground
+    check still uses the true section: the trailing edge of a 5 deg section is c sin(5 deg)
+    below the flat panel's."""
+    secs = (WingSection(0.0, 1.0, 0.0, twist=np.radians(5.0)),
+            WingSection(2.0, 1.0, 0.0, twist=np.radians(5.0)))
+    wing = LiftingSurface("w", secs, n_chord=4, n_span=4, incidence_rule="normals")
+    lat = build_lattice(AircraftGeometry((wing,), S_ref=4.0, c_ref=1.0, b_ref=4.0, x_cg=0.0))
+    te = lat.next_index < 0
+    np.testing.assert_allclose(lat.corners[te, 2, 2], 0.0, atol=1e-15)  # flat panels
+    true = lat.deflected_corners(np.zeros(0))
+    np.testing.assert_allclose(true[te, 2, 2], -np.sin(np.radians(5.0)), rtol=1e-12)
+    np.testing.assert_allclose(lat.incidence_tilt, np.radians(5.0), rtol=1e-12)

@@ -84,6 +84,7 @@ class Lattice:
     control_fraction: np.ndarray | None = None
     incidence_tilt: np.ndarray | None = None
     bound_fraction: np.ndarray | None = None
+    section_corners: np.ndarray | None = None
 
     def force_points(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Points (N, 3) on the bound segments a -> b (in any frame) where the Kutta-Joukowski
@@ -169,8 +170,12 @@ class Lattice:
 
     def deflected_corners(self, deflections: np.ndarray) -> np.ndarray:
         """Panel corners (N, 4, 3) with the panels behind each hinge rotated trailing edge
-        down by the control deflection about the hinge line (for the ground check)."""
-        out = np.array(self.corners)
+        down by the control deflection about the hinge line (for the ground check). Where the
+        panels stay flat and the incidence only tilts the normals (AVL's rule), the corners
+        are those of the true, twisted sections (``section_corners``), so that the check sees
+        the trailing edge where it is."""
+        base = self.corners if self.section_corners is None else self.section_corners
+        out = np.array(base)
         delta = self.panel_deflection(deflections)
         idx = np.nonzero((self.control_index >= 0) & (delta != 0.0))[0]
         if idx.size == 0:
@@ -178,7 +183,7 @@ class Lattice:
         k = self._hinge_axis(idx)
         r = self.corners[idx] - self.hinge_a[idx][:, None, :]  # (M, 4, 3)
         rot = _rodrigues(r, k[:, None, :], delta[idx][:, None])
-        out[idx] = rot + self.hinge_a[idx][:, None, :]
+        out[idx] += rot - r  # the deflection's displacement
         return out
 
 
@@ -295,12 +300,23 @@ def _edge(surface: LiftingSurface, k: int, f: float):
     le = (1.0 - f) * np.array([s0.x_le, s0.y, s0.z_le]) + f * np.array([s1.x_le, s1.y, s1.z_le])
     c = (1.0 - f) * s0.chord + f * s1.chord
     a0, a1 = s0.twist + surface.incidence, s1.twist + surface.incidence
+    tw = (1.0 - f) * a0 + f * a1
     if surface.incidence_rule == "rotate":
-        tw = (1.0 - f) * a0 + f * a1
         return le, c * np.array([np.cos(tw), 0.0, -np.sin(tw)]), c, 0.0
     tilt = np.arctan2((1.0 - f) * s0.chord * np.sin(a0) + f * s1.chord * np.sin(a1),
                       (1.0 - f) * s0.chord * np.cos(a0) + f * s1.chord * np.cos(a1))
     return le, np.array([c, 0.0, 0.0]), c, float(tilt)
+
+
+def _section_chord(surface: LiftingSurface, k: int, f: float) -> np.ndarray:
+    """The true chord vector (3,) at fraction ``f`` of interval ``k``: rotated nose up by the
+    interpolated twist + incidence (what :func:`_edge` gives under ``"rotate"``)."""
+    s0, s1 = surface.sections[k], surface.sections[k + 1]
+    c = (1.0 - f) * s0.chord + f * s1.chord
+    if s1.y == s0.y:  # a vertical part: its incidence is a toe angle, the chord stays in x
+        return np.array([c, 0.0, 0.0])
+    tw = (1.0 - f) * s0.twist + f * s1.twist + surface.incidence
+    return c * np.array([np.cos(tw), 0.0, -np.sin(tw)])
 
 
 def _chordwise(n: int, spacing: float, rule: str):
@@ -349,7 +365,7 @@ def _check_controls(surface: LiftingSurface) -> None:
 def _build_surface(surface: LiftingSurface, si: int, control_offset: int, strip_offset: int):
     _check_controls(surface)
     rows = {k: [] for k in ("corners", "a", "b", "an", "bn", "next", "col", "ng", "cd", "cam",
-                            "tilt", "area", "strip", "ctrl", "frac", "ha", "hb", "bf")}
+                            "tilt", "area", "strip", "ctrl", "frac", "ha", "hb", "bf", "sc")}
     strip_y, strip_w = [], []
     rule = surface.mesh_rule
     cp = spacing_parameter(surface.chord_spacing)
@@ -382,6 +398,13 @@ def _build_surface(surface: LiftingSurface, si: int, control_offset: int, strip_
         pl = lambda f: le_l + np.asarray(f)[:, None] * v_l  # noqa: E731
         pr = lambda f: le_r + np.asarray(f)[:, None] * v_r  # noqa: E731
         c4 = np.stack([pl(f0), pr(f0), pr(f1e), pl(f1e)], axis=1)
+        if surface.incidence_rule == "rotate":
+            rows["sc"].append(c4)
+        else:
+            tl, tr = _section_chord(surface, k, f1), _section_chord(surface, k, f2)
+            ql = lambda f: le_l + np.asarray(f)[:, None] * tl  # noqa: E731
+            qr = lambda f: le_r + np.asarray(f)[:, None] * tr  # noqa: E731
+            rows["sc"].append(np.stack([ql(f0), qr(f0), qr(f1e), ql(f1e)], axis=1))
         fn = np.append(xv[1:], 1.0)  # next leg node: the next panel's bound line, or the TE
         start = n_done
         n_done += nk
@@ -441,6 +464,7 @@ def _mirror(part: dict, n_strips: int) -> dict:
     m["ha"], m["hb"] = part["hb"] * f, part["ha"] * f
     m["strip"] = part["strip"] + n_strips
     m["bf"] = 1.0 - part["bf"]  # a and b swap
+    m["sc"] = part["sc"][:, [1, 0, 3, 2], :] * f
     return m
 
 
@@ -515,4 +539,5 @@ def build_lattice(geometry: AircraftGeometry, *, use_symmetry: bool = True) -> L
         surface_names=tuple(names), control_names=tuple(cnames),
         control_default=np.array(cdef, dtype=float), control_gain=np.array(cgain, dtype=float),
         surface_reference=np.array(refs), control_fraction=cat("frac"),
-        incidence_tilt=cat("tilt"), bound_fraction=cat("bf"), symmetric=symmetric)
+        incidence_tilt=cat("tilt"), bound_fraction=cat("bf"),
+        section_corners=cat("sc"), symmetric=symmetric)
