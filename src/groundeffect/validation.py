@@ -3,11 +3,13 @@ that names the value and the fix."""
 
 from __future__ import annotations
 
-from typing import Iterable
-
-import numpy as np
+import math
+from typing import TYPE_CHECKING, Iterable
 
 from groundeffect.errors import InputError
+
+if TYPE_CHECKING:  # pragma: no cover
+    import numpy as np
 
 
 def require_finite(name: str, value, *, fix: str = "") -> None:
@@ -15,6 +17,13 @@ def require_finite(name: str, value, *, fix: str = "") -> None:
     hint_number = f"; {fix}" if fix else "; give a number"
     if value is None or isinstance(value, (str, bytes)):
         raise InputError(f"{name} must be a number, got {value!r}{hint_number}")
+    if type(value) in (float, int, bool):  # Python numbers: no numpy needed
+        if not math.isfinite(value):
+            hint = f"; {fix}" if fix else "; give a finite number"
+            raise InputError(f"{name} must be finite, got {float(value)}{hint}")
+        return
+    import numpy as np
+
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
@@ -53,6 +62,8 @@ def require_in_range(name: str, value: float, low: float, high: float, *, unit: 
 
 def as_finite_array(name: str, values: Iterable[float] | np.ndarray, *, ndim: int = 1) -> np.ndarray:
     """Convert to a float array of the given ndim, checking finiteness."""
+    import numpy as np
+
     try:
         arr = np.asarray(values, dtype=float)
     except (TypeError, ValueError) as exc:

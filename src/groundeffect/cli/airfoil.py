@@ -5,14 +5,16 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import TYPE_CHECKING, Annotated, Optional
 
-import numpy as np
 import typer
 
 from groundeffect.cli import app
 from groundeffect.cli.common import JsonOption, emit_json
 from groundeffect.errors import InputError
+
+if TYPE_CHECKING:  # pragma: no cover
+    import numpy as np
 
 MAX_ANGLES = 721
 
@@ -29,6 +31,8 @@ PanelsOption = Annotated[int, typer.Option("--panels", help="Number of panels (e
 
 def parse_alpha_deg(text: str) -> np.ndarray:
     """``"4"`` or ``"start:stop:step"`` (stop included when on the grid) -> degrees."""
+    import numpy as np
+
     parts = [p.strip() for p in str(text).split(":")]
     try:
         vals = [float(p) for p in parts]
@@ -54,6 +58,8 @@ def parse_alpha_deg(text: str) -> np.ndarray:
 
 
 def _check_common(alpha_deg: np.ndarray, height: Optional[float], panels: int) -> None:
+    import numpy as np
+
     if np.any(np.abs(alpha_deg) >= 90.0):
         raise InputError(f"--alpha-deg {alpha_deg[np.abs(alpha_deg) >= 90][0]:g} deg: |alpha| "
                          "must be below 90 deg")
@@ -84,6 +90,8 @@ def airfoil_command(
 ) -> None:
     """Inviscid panel solution of a section: C_L (pressure), C_m about c/4, in free air or at
     the height h/c of the pivot above the ground (freestream parallel to the ground)."""
+    import numpy as np
+
     from groundeffect.aero2d.section import section_derivatives, solve_section
     from groundeffect.geometry.airfoil import load_section
 
@@ -147,6 +155,8 @@ def streamlines_command(
     panels: PanelsOption = 120,
 ) -> None:
     """Streamlines around the section and its ground image (paper Fig. 2), written to --out."""
+    import numpy as np
+
     from groundeffect.aero2d.flowfield import flow_field
     from groundeffect.aero2d.section import solve_section
     from groundeffect.files import save_figure

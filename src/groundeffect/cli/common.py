@@ -4,12 +4,12 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated, Any, Optional
+from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from groundeffect.config import Aircraft, load_aircraft
-from groundeffect.serialize import to_jsonable
+if TYPE_CHECKING:  # pragma: no cover
+    from groundeffect.config import Aircraft
 
 ConfigOption = Annotated[
     Optional[Path],
@@ -22,11 +22,15 @@ JsonOption = Annotated[bool, typer.Option("--json", help="Print one JSON object 
 
 def emit_json(obj: Any) -> None:
     """Print ``obj`` as one JSON object on stdout."""
+    from groundeffect.serialize import to_jsonable
+
     typer.echo(json.dumps(to_jsonable(obj), allow_nan=False))
 
 
 def load_config(path: Optional[Path]) -> Aircraft:
     """The aircraft of ``--config`` (or the embedded default)."""
+    from groundeffect.config import load_aircraft
+
     return load_aircraft(path)
 
 

@@ -9,7 +9,6 @@ import typer
 
 from groundeffect.cli import app
 from groundeffect.cli.common import JsonOption, emit_json
-from groundeffect.config import default_config_path, load_aircraft
 
 config_app = typer.Typer(help="The aircraft configuration file: show the default, check yours.",
                          no_args_is_help=True)
@@ -22,6 +21,8 @@ def config_show_command() -> None:
 
     Start your own file from it: groundeffect config show > my_aircraft.toml
     """
+    from groundeffect.config.paths import default_config_path
+
     typer.echo(default_config_path().read_text(encoding="utf-8"), nl=False)
 
 
@@ -31,6 +32,8 @@ def config_check_command(
     json: JsonOption = False,
 ) -> None:
     """Load and validate a configuration file; print what it holds (exit 2 with the first error)."""
+    from groundeffect.config import load_aircraft
+
     aircraft = load_aircraft(path)
     p = aircraft.parameters
     table = aircraft.derivatives

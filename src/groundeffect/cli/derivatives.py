@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated, Optional
 
-import numpy as np
 import typer
 
 from groundeffect.cli import app
 from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config, resolve_config
-from groundeffect.derivatives.sources import derivative_table
-from groundeffect.derivatives.table import DERIVATIVE_NAMES
 from groundeffect.errors import InputError
 
 
@@ -25,7 +23,7 @@ def parse_heights(text: str) -> list[float]:
     if not values:
         raise InputError("--heights is empty; write e.g. --heights 10,5,2,1,0.5")
     for v in values:
-        if not np.isfinite(v) or v <= 0:
+        if not math.isfinite(v) or v <= 0:
             raise InputError(f"--heights contains {v:g}; heights z = H/c_bar must be finite "
                              "and > 0")
     return values
@@ -50,6 +48,11 @@ def derivatives_command(
     json: JsonOption = False,
 ) -> None:
     """Derivative table vs height z = H/c_bar (alpha derivatives per rad), with HS (Eq. 4)."""
+    import numpy as np
+
+    from groundeffect.derivatives.sources import derivative_table
+    from groundeffect.derivatives.table import DERIVATIVE_NAMES
+
     aircraft = load_config(resolve_config(config_file, config))
     zs = parse_heights(heights) if heights is not None else None
     files: list[str] = []

@@ -5,23 +5,18 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import TYPE_CHECKING, Annotated, Optional
 
-import numpy as np
 import typer
 
 from groundeffect.cli import app
 from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config
 from groundeffect.derivatives import height_stability
-from groundeffect.derivatives.table import DerivativeTable
-from groundeffect.dynamics.linear import (POLYNOMIAL_VARIANTS, characteristic_polynomial,
-                                          polynomial_roots)
-from groundeffect.dynamics.modes import identify_modes
 from groundeffect.errors import InputError
-from groundeffect.flare.closed_loop import FlareController, build_closed_loop
-from groundeffect.flare.root_locus import (P_unstable_below_z, closed_loop_modes,
-                                           root_locus_gain, root_locus_height)
 from groundeffect.validation import require_finite, require_positive
+
+if TYPE_CHECKING:  # pragma: no cover
+    from groundeffect.derivatives.table import DerivativeTable
 
 
 @app.command("hs")
@@ -116,6 +111,12 @@ def modes_command(
     json: JsonOption = False,
 ) -> None:
     """Characteristic polynomial, roots and modes (alpha, P, aperiodic) at one height."""
+    from groundeffect.dynamics.linear import (POLYNOMIAL_VARIANTS, characteristic_polynomial,
+                                              polynomial_roots)
+    from groundeffect.dynamics.modes import identify_modes
+    from groundeffect.flare.closed_loop import FlareController, build_closed_loop
+    from groundeffect.flare.root_locus import closed_loop_modes
+
     if variant not in POLYNOMIAL_VARIANTS:
         raise InputError(f"--variant {variant!r} is unknown; use one of "
                          f"{', '.join(POLYNOMIAL_VARIANTS)}")
@@ -196,6 +197,11 @@ def rootlocus_height_command(
     json: JsonOption = False,
 ) -> None:
     """Open-loop roots as z goes from --z-start down to --z-end; P_unstable_below_z root-found."""
+    import numpy as np
+
+    from groundeffect.derivatives.table import DerivativeTable
+    from groundeffect.flare.root_locus import P_unstable_below_z, root_locus_height
+
     aircraft = load_config(config)
     table = _table(aircraft, source)
     if CD0 is not None:
@@ -235,6 +241,8 @@ def rootlocus_height_command(
 def _P_line(locus, z_P) -> str:
     """The P-stability line; without a crossing, say whether P is unstable at the range's top
     (the crossing is then above the range) or stable throughout."""
+    import numpy as np
+
     if z_P is not None:
         return f"P mode unstable below z = {z_P:.4f}"
     top = int(np.argmax(locus.parameter))
@@ -257,6 +265,9 @@ def rootlocus_gain_command(
     json: JsonOption = False,
 ) -> None:
     """Closed-loop roots as V_R goes from 0 to --gain-max at T_v; thresholds root-found."""
+    from groundeffect.flare.closed_loop import FlareController
+    from groundeffect.flare.root_locus import root_locus_gain
+
     aircraft, d = _derivative_set(config, height, None, source)
     FlareController(V_R=gain_max, T_v=Tv)  # checks sign and finiteness with a clear message
     locus = root_locus_gain(d, aircraft.parameters, T_v=Tv, V_R_max=gain_max, n=points)

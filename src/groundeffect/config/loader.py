@@ -35,7 +35,6 @@ from __future__ import annotations
 
 import importlib
 import math
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -47,11 +46,10 @@ except ModuleNotFoundError:  # pragma: no cover - Python 3.10
 import numpy as np
 
 from groundeffect.config.aircraft import Aircraft, AircraftParameters
+from groundeffect.config.paths import DEFAULT_CONFIG_NAME, default_config_path  # noqa: F401
 from groundeffect.conventions import G_STANDARD
 from groundeffect.derivatives.table import DERIVATIVE_NAMES, DerivativeTable
 from groundeffect.errors import ConfigError, InputError
-
-DEFAULT_CONFIG_NAME = "paper_aircraft.toml"
 
 _AIRCRAFT_KEYS = {
     "name": "name", "wing_loading_N_m2": "wing_loading", "c_bar_m": "c_bar",
@@ -59,11 +57,6 @@ _AIRCRAFT_KEYS = {
     "c_bar_over_i_y": "c_bar_over_i_y", "static_margin": "static_margin",
 }
 _OWN_TABLES = {"aircraft", "trim", "atmosphere", "derivatives"}
-
-
-def default_config_path() -> Path:
-    """Path of the embedded default configuration (the paper's aircraft)."""
-    return Path(str(resources.files("groundeffect") / "data" / DEFAULT_CONFIG_NAME))
 
 
 def _where(path: Path | str, key: str) -> str:

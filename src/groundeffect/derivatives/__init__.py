@@ -1,6 +1,37 @@
-"""Aerodynamic derivatives vs height (the paper's Table A1) and static height stability."""
+"""Aerodynamic derivatives vs height (the paper's Table A1) and static height stability.
 
+The table's names load their submodule on first use (PEP 562): ``groundeffect hs`` needs only
+:func:`height_stability` (imported here, standard library only for scalars), not the table's
+numpy and scipy.
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING
+
+# Eager: the submodule has the function's name, and this import binds the name to the function.
 from groundeffect.derivatives.height_stability import height_stability
-from groundeffect.derivatives.table import DERIVATIVE_NAMES, DerivativeSet, DerivativeTable
+
+#: Public name -> submodule that defines it.
+_HOME = {
+    "DERIVATIVE_NAMES": "table",
+    "DerivativeSet": "table",
+    "DerivativeTable": "table",
+}
 
 __all__ = ["DERIVATIVE_NAMES", "DerivativeSet", "DerivativeTable", "height_stability"]
+
+if TYPE_CHECKING:  # pragma: no cover
+    from groundeffect.derivatives.table import DERIVATIVE_NAMES, DerivativeSet, DerivativeTable
+
+
+def __getattr__(name: str):
+    home = _HOME.get(name)
+    if home is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f"{__name__}.{home}"), name)
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

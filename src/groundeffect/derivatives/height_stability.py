@@ -8,10 +8,11 @@ are per radian (alpha) and per unit z = H / c_bar. With C_mz = 0, HS = C_Lz (Eq.
 
 from __future__ import annotations
 
-import numpy as np
-
 from groundeffect.errors import InputError
 from groundeffect.validation import require_finite
+
+_ZERO_CM_ALPHA = ("Cm_alpha = 0: height stability at constant Cm needs a nonzero pitch "
+                  "stiffness; give Cm_alpha < 0 (statically stable) or > 0")
 
 
 def height_stability(CL_alpha, CL_z, Cm_alpha, Cm_z):
@@ -24,10 +25,17 @@ def height_stability(CL_alpha, CL_z, Cm_alpha, Cm_z):
     for name, value in (("CL_alpha", CL_alpha), ("CL_z", CL_z), ("Cm_alpha", Cm_alpha),
                         ("Cm_z", Cm_z)):
         require_finite(name, value)
+    if all(type(v) in (float, int) for v in (CL_alpha, CL_z, Cm_alpha, Cm_z)):
+        # Python numbers: the same IEEE operations as below, without importing numpy
+        # (``groundeffect hs`` starts without it)
+        if Cm_alpha == 0.0:
+            raise InputError(_ZERO_CM_ALPHA)
+        return float(CL_z) - (float(Cm_z) / float(Cm_alpha)) * float(CL_alpha)
+    import numpy as np
+
     Cm_alpha_arr = np.asarray(Cm_alpha, dtype=float)
     if np.any(Cm_alpha_arr == 0.0):
-        raise InputError("Cm_alpha = 0: height stability at constant Cm needs a nonzero pitch "
-                         "stiffness; give Cm_alpha < 0 (statically stable) or > 0")
+        raise InputError(_ZERO_CM_ALPHA)
     hs = np.asarray(CL_z, dtype=float) - (np.asarray(Cm_z, dtype=float) / Cm_alpha_arr) \
         * np.asarray(CL_alpha, dtype=float)
     return float(hs) if hs.ndim == 0 else hs
