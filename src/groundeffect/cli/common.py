@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 import typer
 
 if TYPE_CHECKING:  # pragma: no cover
-    from groundeffect.config import Aircraft
+    from groundeffect.aircraft import Aircraft
 
 ConfigOption = Annotated[
     Optional[Path],

@@ -1,4 +1,4 @@
-"""Aircraft configuration: frozen dataclasses and the TOML loader.
+"""Aircraft configuration readers (TOML, AVL) -> :class:`groundeffect.aircraft.Aircraft`.
 
 The paper's aircraft ships as the embedded default (``groundeffect/data/paper_aircraft.toml``);
 :func:`load_aircraft` with no path returns it.
@@ -14,18 +14,14 @@ from typing import TYPE_CHECKING
 
 #: Public name -> submodule that defines it.
 _HOME = {
-    "Aircraft": "aircraft",
-    "AircraftParameters": "aircraft",
     "DEFAULT_CONFIG_NAME": "paths",
     "default_config_path": "paths",
     "load_aircraft": "loader",
 }
 
-__all__ = ["Aircraft", "AircraftParameters", "DEFAULT_CONFIG_NAME", "default_config_path",
-           "load_aircraft"]
+__all__ = ["DEFAULT_CONFIG_NAME", "default_config_path", "load_aircraft"]
 
 if TYPE_CHECKING:  # pragma: no cover
-    from groundeffect.config.aircraft import Aircraft, AircraftParameters
     from groundeffect.config.loader import load_aircraft
     from groundeffect.config.paths import DEFAULT_CONFIG_NAME, default_config_path
 
