@@ -15,7 +15,6 @@ from dataclasses import dataclass, field
 from typing import Mapping
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator, interp1d
 
 from groundeffect.derivatives.height_stability import height_stability
 from groundeffect.errors import InputError
@@ -191,6 +190,9 @@ class DerivativeTable:
         cached = self._interpolants.get(name)
         if cached is not None:
             return cached
+        from scipy.interpolate import PchipInterpolator, interp1d  # here: loading a table needs
+        # no scipy (groundeffect vlm on a deck never interpolates)
+
         y = self.columns[name]
         if self.method == "pchip-log":
             f = PchipInterpolator(np.log(self.z), y, extrapolate=True)

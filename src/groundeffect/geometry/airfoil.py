@@ -16,7 +16,6 @@ from pathlib import Path
 from typing import Callable, Optional
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from groundeffect.errors import ConfigError, GeometryError, InputError
 from groundeffect.geometry.naca import naca_thickness, parse_naca
@@ -124,6 +123,8 @@ class Airfoil:
         keep = np.concatenate([[True], ds > 0])
         xs, zs = self.x[keep], self.z[keep]
         s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(xs), np.diff(zs)))])
+        from scipy.interpolate import CubicSpline  # here, so that loading a geometry needs no scipy
+
         sx, sz = CubicSpline(s, xs), CubicSpline(s, zs)
         # Leading edge: the spline point farthest from the trailing-edge midpoint.
         x_te, z_te = 0.5 * (xs[0] + xs[-1]), 0.5 * (zs[0] + zs[-1])

@@ -15,7 +15,6 @@ coefficient from thin-airfoil theory) and the tests compare the two.
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import brentq
 
 from groundeffect.errors import InputError
 
@@ -49,6 +48,8 @@ def naca5_constants(design_cl: float, p: float) -> tuple[float, float]:
     m solves dz_c/dx(p) = 0, i.e. 3 p^2 - 6 m p + m^2 (3 - m) = 0 with 0 < m < 1. k1 scales the
     line so that thin-airfoil theory gives C_l = pi A_1 = ``design_cl`` at the ideal angle.
     """
+    from scipy.optimize import brentq  # here, so that loading a geometry needs no scipy
+
     m = brentq(lambda mm: 3 * p**2 - 6 * mm * p + mm**2 * (3 - mm), p, 1.0)
     # Thin-airfoil A_1 = (2/pi) int_0^pi dz/dx cos(theta) dtheta for k1 = 1, by Gauss-Legendre.
     th, w = np.polynomial.legendre.leggauss(64)  # smooth integrand on each piece
