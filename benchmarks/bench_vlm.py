@@ -1,8 +1,13 @@
 """Vortex-lattice performance: one solve at several panel counts (assembly vs solve), the ratio
 against AeroSandbox's VortexLatticeMethod on the same free-air mesh in the same process, and a
-4,000-vortex solve in ground effect (AVL 3.40: 29 s on a 2-core machine; 1.4 s at 960).
+4,000-vortex solve in ground effect as a whole process against AVL 3.40 on the same deck.
 
-    python benchmarks/bench_vlm.py [--json] [--quick] [--checks]
+    python benchmarks/bench_vlm.py [--json] [--quick] [--checks] [--whole-process] [--avl]
+
+``--whole-process`` times ``groundeffect vlm benchmarks/decks/ar10_4000.avl --alpha-deg 4``
+(4,000 vortices, ground at 0.5 c) as fresh processes (median of 5; target < 1.5 s, >= 20x AVL)
+and splits one run into start-up, kernel load, assembly (the kernel alone beside it), LU and
+the rest, each against its flop floor; ``--avl`` also runs AVL 3.40 (``optvl``) on the deck.
 
 ``--checks`` prints instead the accuracy numbers quoted in docs/vlm_solver.md (the tests in
 tests/aero3d assert them with tolerances).
@@ -17,8 +22,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
+import statistics
+import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -27,6 +36,12 @@ from groundeffect.aero3d.kernels import FLOPS_PER_PAIR_COPY, horseshoe_influence
 from groundeffect.geometry.planform import AircraftGeometry, LiftingSurface, WingSection
 
 ALPHA = np.radians(4.0)
+
+HERE = Path(__file__).resolve().parent
+DECK = HERE / "decks" / "ar10_4000.avl"
+#: AVL 3.40 (optvl) on DECK, CPU seconds, this machine (``--avl`` measures it again).
+AVL_S = 29.4
+TARGET_S = 1.5
 
 
 def wing(n_chord: int, n_span: int) -> AircraftGeometry:
@@ -155,14 +170,129 @@ def checks() -> None:
               f"({100 * (ratio / w - 1):+.2f} %), CL ratio {ge.CL / free.CL:.4f}")
 
 
+def _peak_gflops_per_core() -> tuple[float, str]:
+    """Double-precision peak of one core from /proc/cpuinfo: SIMD width x 2 FMA units x 2
+    flops x clock (an upper bound; a square root or a division counted as one flop)."""
+    mhz, flags = 0.0, ""
+    try:
+        for line in open("/proc/cpuinfo", encoding="utf-8"):
+            if line.startswith("cpu MHz") and not mhz:
+                mhz = float(line.split(":")[1])
+            if line.startswith("flags") and not flags:
+                flags = line
+    except OSError:
+        pass
+    lanes = 8 if "avx512f" in flags else (4 if "avx2" in flags else 2)
+    ghz = mhz / 1000 or 2.0
+    return lanes * 2 * 2 * ghz, f"{lanes} doubles x 2 FMA x 2 x {ghz:.2f} GHz"
+
+
+def whole_process(repeat: int, with_avl: bool) -> dict:
+    """The 4,000-vortex ground-effect solve as a user runs it, and its phase split."""
+    from machine import python_env
+    from machine import whole_process as run
+
+    env = python_env()
+    cmd = [sys.executable, "-m", "groundeffect", "vlm", str(DECK), "--alpha-deg", "4",
+           "--json"]
+    run(cmd, repeat=1, env=env)  # compile or load the numba cache once
+    r = run(cmd, repeat=repeat, env=env)
+    out = {"command": "groundeffect vlm benchmarks/decks/ar10_4000.avl --alpha-deg 4 --json",
+           "wall_s": r["wall_s"], "wall_min_s": r["wall_min_s"], "cpu_s": r["cpu_s"],
+           "runs": repeat, "load_before": r["load_before"],
+           "CL": json.loads(r["stdout"])["CL"]}
+    splits = []
+    for _ in range(3):
+        proc = subprocess.run([sys.executable, str(HERE / "vlm_phases.py"), str(DECK),
+                               repr(time.time())], capture_output=True,
+                              text=True, env=env, check=True)
+        splits.append(json.loads(proc.stdout))
+    # the median run by its assembly time
+    split = sorted(splits, key=lambda d: d["marks"][5][1] - d["marks"][4][1])[1]
+    out["split"] = split
+    if with_avl:
+        out["avl"] = avl_run()
+    return out
+
+
+def avl_run() -> dict:
+    """AVL 3.40 through optvl on DECK, in a child process (optvl needs its bundled libraries
+    on LD_LIBRARY_PATH, and its temporary package folder must not be on sys.path)."""
+    import importlib.util
+
+    spec = importlib.util.find_spec("optvl")
+    if spec is None:
+        return {"error": "optvl is not installed"}
+    libs = Path(spec.origin).parent.parent / "optvl.libs"
+    env = {**os.environ, "LD_LIBRARY_PATH": os.pathsep.join(
+        [str(libs), os.environ.get("LD_LIBRARY_PATH", "")])}
+    code = ("import json, sys, time\n"
+            "from optvl import OVLSolver\n"
+            "s = OVLSolver(geo_file=sys.argv[1])\n"
+            "s.set_variable('alpha', 4.0)\n"
+            "t, c = time.perf_counter(), time.process_time()\n"
+            "s.execute_run()\n"
+            "f = s.get_total_forces()\n"
+            "print(json.dumps({'run_s': time.perf_counter() - t, 'cpu_s': time.process_time() - c,"
+            " 'CL': f['CL']}))\n")
+    proc = subprocess.run([sys.executable, "-c", code, DECK.name], capture_output=True,
+                          text=True, env=env, cwd=str(DECK.parent), check=False)
+    if proc.returncode != 0:
+        return {"error": proc.stderr.strip().splitlines()[-1]}
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def print_whole_process(w: dict) -> None:
+    per_core, how = _peak_gflops_per_core()
+    cores = os.cpu_count() or 1
+    sp = w["split"]
+    n, targets = sp["unknowns"], sp["targets"]
+    kernel_flops = targets * n * 4 * FLOPS_PER_PAIR_COPY
+    lu_flops = 2.0 / 3.0 * n ** 3
+    avl = w.get("avl", {}).get("cpu_s", AVL_S)
+    print(f"\n{w['command']}: median {w['wall_s']:.2f} s wall (min {w['wall_min_s']:.2f}), "
+          f"{w['cpu_s']:.2f} s CPU over {w['runs']} fresh processes; target < {TARGET_S} s "
+          f"(>= 20x AVL): {'meets' if w['wall_s'] < TARGET_S else 'MISSES'}; AVL 3.40 on the "
+          f"same deck {avl:.1f} s -> {avl / w['wall_s']:.1f}x (load before {w['load_before']})")
+    if "avl" in w:
+        print(f"  AVL 3.40 (optvl) measured now: {w['avl']}")
+    print(f"  split of one run (wall since spawn / CPU of the child; peak {per_core:.0f} "
+          f"GFlop/s per core = {how}):")
+    prev_w, prev_c = 0.0, 0.0
+    for name, wall, cpu in sp["marks"]:
+        floor = ""
+        if name.startswith("assembly"):
+            floor = (f"  [kernel alone {sp['kernel_s']:.3f} s: {kernel_flops / 1e9:.1f} GFlop "
+                     f"at {kernel_flops / sp['kernel_s'] / 1e9:.1f} GFlop/s; floor "
+                     f"{kernel_flops / (per_core * cores * 1e9):.3f} s on {cores} cores]")
+        if name.startswith("LU"):
+            floor = (f"  [{lu_flops / 1e9:.1f} GFlop at {lu_flops / (wall - prev_w) / 1e9:.1f} "
+                     f"GFlop/s; floor {lu_flops / (per_core * 1e9):.3f} s on one core]")
+        print(f"    {name:<48} {wall - prev_w:7.3f} s wall {cpu - prev_c:7.3f} s CPU{floor}")
+        prev_w, prev_c = wall, cpu
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", action="store_true", help="print one JSON object")
     ap.add_argument("--quick", action="store_true", help="small meshes only")
     ap.add_argument("--checks", action="store_true", help="print the accuracy numbers instead")
+    ap.add_argument("--whole-process", action="store_true",
+                    help="only the 4,000-vortex deck as fresh processes, with its split")
+    ap.add_argument("--avl", action="store_true", help="with --whole-process: run AVL too")
     args = ap.parse_args(argv)
     if args.checks:
         checks()
+        return 0
+    if args.whole_process:
+        from machine import describe
+
+        w = whole_process(5, args.avl)
+        if args.json:
+            print(json.dumps(w))
+        else:
+            print_whole_process(w)
+            print(describe())
         return 0
     wing(2, 2)
     assemble_vlm(wing(2, 2), alpha=ALPHA, height=1.0)  # compile / load the kernel

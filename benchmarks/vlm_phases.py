@@ -1,0 +1,64 @@
+"""One ``groundeffect vlm`` solve split into phases, run by ``bench_vlm.py --whole-process`` in
+a fresh interpreter: ``python benchmarks/vlm_phases.py DECK SPAWN_TIME``. It follows the
+command's path (CLI modules, imports, configuration, kernel load, assembly, A = W.n, LU) and
+prints, as JSON, the wall time since SPAWN_TIME (the parent's ``time.time()``) and this
+process's CPU time at the end of each phase. Nothing is imported before the first mark.
+"""
+
+import json
+import sys
+import time
+from pathlib import Path
+
+
+def main(deck: str, t_spawn: float) -> None:
+    marks = [("spawn -> first line", time.time() - t_spawn, time.process_time())]
+
+    def mark(name):
+        marks.append((name, time.time() - t_spawn, time.process_time()))
+
+    import groundeffect.cli  # noqa: F401  typer and the command modules
+    mark("start-up: interpreter, typer, CLI modules")
+    import math
+
+    import numpy as np
+
+    from groundeffect.aero3d import solver as S
+    from groundeffect.aero3d import kernels as K
+    from groundeffect.config import load_aircraft
+    mark("imports: numpy, scipy.linalg, numba, solver")
+    aircraft = load_aircraft(Path(deck))
+    g = aircraft.geometry
+    H = aircraft.raw["avl"]["ground_height_m"]
+    mark("configuration and geometry")
+    one = np.array([[0.0, 0.0, 0.0]])
+    K.horseshoe_influence(one + [0, 0, 5.0], one, one + [0, 1.0, 0], one + [1.0, 0, 0],
+                          one + [1.0, 1.0, 0], np.array([-1]), mirror_y=True, ground=True)
+    mark("kernel load (numba cache)")
+    system = S.assemble_vlm(g, alpha=math.radians(4.0), height=H)
+    mark("assembly (lattice, placement, kernel)")
+    p, lat = system.placed, system.placed.lattice
+    normals = p.normals(system.checked_deflections)
+    onset = S.onset_velocity(p.collocation, p.cg, 0.0, g.c_ref)[None]
+    A = np.einsum("ijk,ik->ij", system.W_col, normals)
+    mark("A = W . n")
+    with S._one_blas_thread():
+        S._lu(A)
+    mark("LU factorisation (one BLAS thread)")
+    sol = S.solve_assembled(system)
+    mark("solve_assembled again (A, LU, forces, Trefftz)")
+    n = lat.n_panels
+    pts = np.concatenate([p.collocation, 0.5 * (p.a + p.b)])
+    t = time.perf_counter()
+    K.horseshoe_influence(pts, p.a, p.b, p.a_next, p.b_next, lat.next_index, mirror_y=True,
+                          ground=True)
+    kernel_s = time.perf_counter() - t
+    print(json.dumps({"marks": marks, "unknowns": n, "kernel_s": kernel_s, "CL": sol.CL,
+                      "targets": int(system.W_col.shape[0] + system.W_mid.shape[0]
+                                     + system.W_ref.shape[0])}))
+
+
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], float(sys.argv[2]))
