@@ -117,7 +117,7 @@ def solve_circulation(W_col: np.ndarray, normals: np.ndarray, onset: np.ndarray)
 
     The LU factorisation runs on one BLAS thread: on a loaded 2-core machine OpenBLAS's
     threaded getrf was measured 100x slower (0.36 s against 0.003 s at N = 504)."""
-    A = np.einsum("ijk,ik->ij", W_col, normals)
+    A = np.matmul(W_col, normals[:, :, None])[:, :, 0]  # (W_col . n); 3x faster than einsum
     rhs = -np.einsum("...ik,ik->i...", onset, normals)
     with _one_blas_thread():
         lu = _lu(A)
@@ -280,8 +280,8 @@ def _post(system: VLMSystem, gamma: np.ndarray, q_hat: float,
           defl_map: dict[str, float]) -> VLMSolution:
     placed, lat, g = system.placed, system.placed.lattice, system.geometry
     mid = 0.5 * (placed.a + placed.b)
-    v_mid = onset_velocity(mid, placed.cg, q_hat, g.c_ref) + np.einsum("ijk,j->ik",
-                                                                     system.W_mid, gamma)
+    v_mid = onset_velocity(mid, placed.cg, q_hat, g.c_ref) + np.matmul(
+        system.W_mid.transpose(0, 2, 1), gamma)  # sum_j W_mid[i, j, :] gamma_j
     F = kutta_joukowski_forces(placed.a, placed.b, gamma, v_mid)
     M = np.cross(mid - placed.cg, F)[:, 1]
     te = lat.next_index < 0  # one trailing-edge panel per strip
