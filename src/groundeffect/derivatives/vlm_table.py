@@ -305,7 +305,15 @@ def sweep_alpha(geometry: AircraftGeometry, *, alphas: Sequence[float],
                 steps: Steps = Steps()) -> AlphaSweep:
     """C_L, C_D, C_m (and HS) of ``geometry`` at each alpha [rad] and height z (None = free
     air), controls as configured."""
-    solve_vlm = _solver()
+    from groundeffect.aero3d import assemble_vlm, solve_assembled
+    from groundeffect.geometry.lattice import build_lattice
+
+    lattice = build_lattice(geometry)  # the lattice depends on neither alpha nor H: build once
+
+    def solve_vlm(geometry, *, alpha, height):  # = aero3d.solve_vlm on the shared lattice
+        return solve_assembled(assemble_vlm(geometry, alpha=alpha, height=height,
+                                            lattice=lattice))
+
     a = np.asarray(alphas, dtype=float)
     zs = np.array([np.nan if z is None else float(z) for z in heights])
     shape = (zs.size, a.size)
