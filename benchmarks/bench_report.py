@@ -3,9 +3,12 @@
 Run:  python benchmarks/bench_report.py [--repeat N]
 
 Measures (1) the command as a user runs it, in a fresh process (imports, numba cache loads,
-every stage, writing PNG/SVG/CSV/JSON/HTML), (2) the time of each stage, from the stage
-records, and (3) import, pipeline and writing times in this process. Target: under 60 s on
-2 cores.
+every stage, writing PNG/SVG/CSV/JSON/HTML), wall and CPU (user + system, as ``/usr/bin/time
+-v`` gives them), median of ``--repeat`` runs after one warm-up run (the warm-up compiles the
+numba kernels if their cache is cold: a fresh clone, or an edited kernel file); (2) the time of
+each stage, from the stage records; (3) import, pipeline and writing times in this process.
+Target: under 20 s wall on 2 cores. With other processes on the machine, wall time exceeds
+CPU time; the load average is printed beside the figures.
 """
 
 from __future__ import annotations
@@ -13,6 +16,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -20,17 +24,24 @@ import tempfile
 import time
 from pathlib import Path
 
+from machine import describe, load_average, python_env
 
-def run_cli_once(folder: Path) -> tuple[float, dict]:
-    env = {**os.environ, "MPLBACKEND": "Agg"}
+TARGET_S = 20.0
+
+
+def run_cli_once(folder: Path) -> tuple[float, float, dict]:
+    """Wall and CPU seconds of one ``groundeffect report`` process, and its JSON summary."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     proc = subprocess.run([sys.executable, "-m", "groundeffect", "report", "--out",
                            str(folder / "report"), "--json"], capture_output=True, text=True,
-                          env=env, check=False)
+                          env=python_env(), check=False)
     seconds = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime
     if proc.returncode != 0:
         raise SystemExit(f"groundeffect report failed: {proc.stderr.strip()}")
-    return seconds, json.loads(proc.stdout)
+    return seconds, cpu, json.loads(proc.stdout)
 
 
 def run_in_process(folder: Path) -> dict[str, float]:
@@ -51,15 +62,22 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=3, help="runs of the command (default 3)")
     args = parser.parse_args()
-    times, summary = [], None
+    times, cpus, summary = [], [], None
     with tempfile.TemporaryDirectory() as tmp:
+        seconds, cpu, _ = run_cli_once(Path(tmp) / "warm-up")
+        print(f"warm-up run: {seconds:.2f} s wall, {cpu:.2f} s CPU (load {load_average()})")
         for k in range(args.repeat):
-            seconds, summary = run_cli_once(Path(tmp) / f"run{k}")
+            load = load_average()
+            seconds, cpu, summary = run_cli_once(Path(tmp) / f"run{k}")
             times.append(seconds)
-            print(f"run {k + 1}: {seconds:.2f} s (pipeline {summary['wall_s']:.2f} s)")
-    print(f"\ngroundeffect report, default aircraft, {os.cpu_count()} CPUs: "
-          f"median {statistics.median(times):.2f} s, min {min(times):.2f} s, "
-          f"max {max(times):.2f} s over {len(times)} runs (target < 60 s)")
+            cpus.append(cpu)
+            print(f"run {k + 1}: {seconds:.2f} s wall, {cpu:.2f} s CPU (pipeline "
+                  f"{summary['wall_s']:.2f} s; load before {load})")
+    median = statistics.median(times)
+    print(f"\ngroundeffect report, default aircraft: median {median:.2f} s wall (min "
+          f"{min(times):.2f}, max {max(times):.2f}), median {statistics.median(cpus):.2f} s CPU "
+          f"over {len(times)} runs; target < {TARGET_S:g} s wall: "
+          f"{'meets' if median < TARGET_S else 'MISSES'}")
     print("\nstage times of the last run:")
     for s in summary["stages"]:
         print(f"  {s['name']:<14} {s['status']:<8} {s['seconds']:7.2f} s  {s['summary']}")
@@ -68,6 +86,7 @@ def main() -> None:
         parts = run_in_process(Path(tmp))
     print("\nin-process breakdown (warm numba cache): "
           + ", ".join(f"{k} {v:.2f} s" for k, v in parts.items()))
+    print(describe())
 
 
 if __name__ == "__main__":
