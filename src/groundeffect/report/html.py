@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from groundeffect.errors import InputError
-from groundeffect.files import save_figure, write_text
+from groundeffect.files import write_text
 
 #: Tables longer than this are folded in a <details> element on the page.
 LONG_TABLE_ROWS = 30
@@ -257,14 +257,16 @@ def _check_target(out: Path) -> None:
 def _build(result, folder: Path) -> list[str]:
     import matplotlib.pyplot as plt
 
+    from groundeffect.report.save import save_png_svg
+
     images: dict[str, bytes] = {}
     files: list[str] = []
-    for f in result.figures:
-        try:
-            save_figure(f.figure, folder / f"{f.key}.png", dpi=110, bbox_inches="tight")
-            save_figure(f.figure, folder / f"{f.key}.svg", bbox_inches="tight")
-        finally:
+    try:
+        save_png_svg([(f.key, f.figure) for f in result.figures], folder)
+    finally:
+        for f in result.figures:
             plt.close(f.figure)
+    for f in result.figures:
         images[f.key] = (folder / f"{f.key}.png").read_bytes()
         files += [f"{f.key}.png", f"{f.key}.svg"]
     for t in result.tables:

@@ -1,0 +1,64 @@
+"""Writing the report's figures as PNG and SVG, on two cores where the platform forks.
+
+Drawing is most of the report's writing time and matplotlib draws on one core; on Linux with
+two or more cores a forked child process draws every other figure while this process draws
+the rest (a forked child shares the figures without pickling them). Elsewhere, or with one
+core, the figures are drawn here one by one. Files are written atomically either way.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import traceback
+from pathlib import Path
+from typing import Sequence
+
+from groundeffect.files import save_figure
+
+#: PNG resolution of the report's figures [dots per inch].
+PNG_DPI = 110
+
+
+def _save(pairs, folder: Path) -> None:
+    for key, fig in pairs:
+        save_figure(fig, folder / f"{key}.png", dpi=PNG_DPI, bbox_inches="tight")
+        save_figure(fig, folder / f"{key}.svg", bbox_inches="tight")
+
+
+def _cores() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        return os.cpu_count() or 1
+
+
+def save_png_svg(pairs: Sequence[tuple[str, object]], folder: Path) -> None:
+    """Write ``KEY.png`` and ``KEY.svg`` into ``folder`` for each (key, matplotlib figure)."""
+    pairs = list(pairs)
+    if len(pairs) < 2 or _cores() < 2 or not sys.platform.startswith("linux"):
+        _save(pairs, folder)
+        return
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("fork")
+    receive, send = ctx.Pipe(duplex=False)
+
+    def child() -> None:
+        try:
+            _save(pairs[1::2], folder)
+            send.send(None)
+        except BaseException as exc:  # noqa: BLE001 - reported by the parent
+            send.send(f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}")
+
+    proc = ctx.Process(target=child, daemon=True)
+    proc.start()
+    send.close()
+    try:
+        _save(pairs[0::2], folder)
+    finally:
+        message = receive.recv() if receive.poll(600) else "no answer from the child process"
+        proc.join()
+    if message is not None or proc.exitcode != 0:
+        raise RuntimeError(f"drawing the report's figures failed in a child process: {message} "
+                           f"(exit status {proc.exitcode})")
