@@ -9,8 +9,9 @@ The names below load their submodule on first use (PEP 562), so that importing t
 
 from __future__ import annotations
 
-import importlib
 from typing import TYPE_CHECKING
+
+from groundeffect.lazy import lazy_attributes
 
 #: Public name -> submodule that defines it.
 _HOME = {
@@ -25,13 +26,4 @@ if TYPE_CHECKING:  # pragma: no cover
     from groundeffect.config.loader import load_aircraft
     from groundeffect.config.paths import DEFAULT_CONFIG_NAME, default_config_path
 
-
-def __getattr__(name: str):
-    home = _HOME.get(name)
-    if home is None:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    return getattr(importlib.import_module(f"{__name__}.{home}"), name)
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = lazy_attributes(__name__, _HOME)

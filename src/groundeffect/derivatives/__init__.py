@@ -7,11 +7,11 @@ numpy and scipy.
 
 from __future__ import annotations
 
-import importlib
 from typing import TYPE_CHECKING
 
 # Eager: the submodule has the function's name, and this import binds the name to the function.
 from groundeffect.derivatives.height_stability import height_stability
+from groundeffect.lazy import lazy_attributes
 
 #: Public name -> submodule that defines it.
 _HOME = {
@@ -25,13 +25,4 @@ __all__ = ["DERIVATIVE_NAMES", "DerivativeSet", "DerivativeTable", "height_stabi
 if TYPE_CHECKING:  # pragma: no cover
     from groundeffect.derivatives.table import DERIVATIVE_NAMES, DerivativeSet, DerivativeTable
 
-
-def __getattr__(name: str):
-    home = _HOME.get(name)
-    if home is None:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    return getattr(importlib.import_module(f"{__name__}.{home}"), name)
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__ = lazy_attributes(__name__, _HOME)
