@@ -77,3 +77,22 @@ def test_a_solver_command_still_loads_what_it_needs():
     r = _probe("derivatives", "--json")
     assert r["code"] in (0, None)
     assert "numpy" in r["heavy"]
+
+
+@pytest.mark.parametrize("args, code", [
+    (("vlm", "--alpha-deg", "4", "--json"), 0),
+    (("vlm", "--alpha-deg", "4", "--height", "-1"), 2),
+])
+def test_a_solver_command_ends_at_once_with_its_status_and_whole_output(args, code):
+    """After a command that loaded numba, the command ends with os._exit (no interpreter
+    teardown): its exit status, its whole stdout and its one stderr line must survive that."""
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(p for p in sys.path if p)}
+    proc = subprocess.run([sys.executable, "-m", "groundeffect", *args], capture_output=True,
+                          text=True, env=env, timeout=300, check=False)
+    assert proc.returncode == code, proc.stderr
+    if code == 0:
+        data = json.loads(proc.stdout)
+        assert data["n_panels"] > 0 and data["alpha_deg"] == 4.0
+        assert proc.stderr == ""
+    else:
+        assert proc.stdout == "" and proc.stderr.count("\n") == 1 and "--height" in proc.stderr

@@ -66,8 +66,40 @@ def _fail(message: str, code: int) -> None:
 
 
 def main(argv: Optional[Sequence[str]] = None) -> None:
-    """Console entry point."""
-    args = list(sys.argv[1:] if argv is None else argv)
+    """Console entry point (``argv`` None: ``sys.argv``, as the installed command and
+    ``python -m groundeffect`` call it; a list: in-process callers such as the tests).
+
+    Exits with SystemExit. As the command, after a command that loaded numba, it flushes its
+    output and ends the process with ``os._exit``: the interpreter's teardown of numba and its
+    threads took 0.2-0.3 s, an eighth of a 4,000-vortex ``groundeffect vlm``
+    (docs/performance.md); nothing of ours runs at exit."""
+    if argv is not None:
+        _main(list(argv))
+        return
+    try:
+        _main(list(sys.argv[1:]))
+    except SystemExit as exc:
+        if "numba" not in sys.modules:
+            raise
+        _exit_now(exc.code)
+
+
+def _exit_now(code) -> None:
+    """End the process at once with ``code`` (SystemExit semantics), output flushed."""
+    import os
+
+    if code is not None and not isinstance(code, int):
+        sys.stderr.write(f"{code}\n")
+        code = 1
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except BrokenPipeError:  # pragma: no cover - reader went away; nothing more to say
+        pass
+    os._exit(code or 0)
+
+
+def _main(args: list[str]) -> None:
     debug = "--debug" in args
     args = [a for a in args if a != "--debug"]
     try:
