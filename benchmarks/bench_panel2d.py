@@ -87,6 +87,9 @@ def main() -> None:
     print(f"Clark-Y, {args.panels} panels, sweep of {sweep.size} angles")
     for k, v in res.items():
         print(f"  {k:34s} {v:.4g}" if isinstance(v, float) else f"  {k:34s} {v}")
+    from machine import describe
+
+    print(describe())
 
 
 if __name__ == "__main__":

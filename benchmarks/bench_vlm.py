@@ -23,7 +23,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import statistics
 import subprocess
 import sys
 import time
@@ -341,6 +340,9 @@ def main(argv=None) -> int:
     if table:
         print(f"derivative table of the default configuration at 5 heights "
               f"({table['unknowns']} unknowns): {table['seconds']:.2f} s")
+    from machine import describe
+
+    print(describe())
     return 0
 
 
