@@ -276,7 +276,8 @@ def test_root_loci_stage_P_boundary_is_where_the_modes_say_P_is_neutral(inputs, 
 
 
 def test_root_loci_stage_gain_thresholds_are_neutral_closed_loops(inputs, loci_output):
-    from groundeffect.flare.closed_loop import FlareController, build_closed_loop
+    from groundeffect.flare.closed_loop import build_closed_loop
+    from groundeffect.flare.law import FlareLaw
 
     params = inputs.aircraft.parameters
     rows = [r for r in loci_output.tables[0].records() if r["locus"] == "gain"]
@@ -285,17 +286,18 @@ def test_root_loci_stage_gain_thresholds_are_neutral_closed_loops(inputs, loci_o
         if r["kind"] != "stability":
             continue
         A = build_closed_loop(inputs.aircraft.derivatives.at(r["z"]), params,
-                              FlareController(r["value"], inputs.options.T_v)).A
+                              FlareLaw(r["value"], inputs.options.T_v)).A
         lam = np.linalg.eigvals(A)
         assert np.min(np.abs(lam.real)) < 1e-6 * np.max(np.abs(lam))
 
 
 def test_table_B2_is_the_closed_loop_characteristic_polynomial(inputs, loci_output):
-    from groundeffect.flare.closed_loop import FlareController, build_closed_loop
+    from groundeffect.flare.closed_loop import build_closed_loop
+    from groundeffect.flare.law import FlareLaw
 
     for r in loci_output.tables[1].records():
         A = build_closed_loop(inputs.aircraft.derivatives.at(r["z"]), inputs.aircraft.parameters,
-                              FlareController(r["V_R_rad_s2_m"], r["T_v_s"])).A
+                              FlareLaw(r["V_R_rad_s2_m"], r["T_v_s"])).A
         np.testing.assert_allclose([r[k] for k in ("A_R", "B_R", "C_R", "D_R", "E_R")],
                                    np.poly(A), rtol=1e-9, atol=1e-9)
 

@@ -19,8 +19,11 @@ def test_glider_hand_computed():
     info = a.raw["avl"]
     assert (g.S_ref, g.c_ref, g.b_ref, g.x_cg, g.z_cg) == (10.5, 0.7, 15.0, 0.30, 0.0)
     assert info["CDp"] == 0.012 and info["ground_height_m"] is None
-    assert info["ignored_surfaces"] == ["Fin"]          # vertical: no load in symmetric flight
-    wing, stab = g.surfaces
+    # the fin is kept (it was once dropped): in the plane y = 0, not duplicated
+    assert info["ignored_surfaces"] == [] and info["centreline_surfaces"] == ["Fin"]
+    wing, stab, fin = g.surfaces
+    assert fin.vertical and not fin.symmetric and fin.area() == 0.0
+    assert [(s.y, s.z_le, s.chord) for s in fin.sections] == [(0.0, 0.0, 0.8), (0.0, 1.1, 0.5)]
     assert wing.name == "Wing" and stab.name == "Stab"
     # wing: two trapezoids per half, (0.9 + 0.7)/2 * 4 + (0.7 + 0.4)/2 * 3.5 = 5.125 m^2
     assert wing.area() == pytest.approx(2 * 5.125)
@@ -28,7 +31,9 @@ def test_glider_hand_computed():
     # ANGLE 2 deg is added to every section's Ainc (0, 0, -1.5)
     assert [math.degrees(s.twist) for s in wing.sections] == pytest.approx([2.0, 2.0, 0.5])
     assert wing.n_chord == 10 and wing.n_span == 12 + 8      # Nspan summed over sections
-    assert wing.chord_spacing == "cosine"
+    # spacings kept as AVL defines them (its parameter), per-SECTION counts per interval
+    assert wing.chord_spacing == 1.0 and wing.span_intervals == ((12, 1.0), (8, 1.0))
+    assert wing.incidence_rule == "normals" and not wing.split_at_hinge  # AVL's rules
     (flap,) = wing.controls
     assert (flap.name, flap.chord_fraction, flap.y_start, flap.y_end) == ("flap", pytest.approx(0.25), 0.0, 4.0)
     # the aileron (SgnDup = -1: opposite deflections left and right) has no lift or pitching
@@ -43,7 +48,7 @@ def test_glider_hand_computed():
     assert [s.z_le for s in stab.sections] == pytest.approx([1.1, 1.1])
     assert math.degrees(stab.sections[0].twist) == pytest.approx(-1.0)
     assert stab.area() == pytest.approx(1.2)
-    assert stab.span_spacing == "uniform" and stab.n_span == 6
+    assert stab.span_spacing == 0.0 and stab.n_span == 6
     assert stab.controls[0].chord_fraction == pytest.approx(0.4)
     assert np.allclose(stab.sections[0].camber.z_over_c, 0.0, atol=1e-12)   # NACA 0012
     # parameters an AVL file lacks: c_bar = Cref, A = Bref^2/Sref
@@ -62,7 +67,7 @@ def test_paper_aircraft_avl_has_ground_plane():
     assert g.wing.sections[0].camber.name.upper().replace(" ", "") == "NACA2412"
     assert g.tails[0].sections[0].x_le == pytest.approx(17.8051)
     assert g.tails[0].sections[0].z_le == pytest.approx(5.0)
-    assert g.x_cg == pytest.approx(2.309)
+    assert g.x_cg == pytest.approx(2.239)
     # tail volume from the geometry: S_t l_t / (S c) with l_t between the quarter chords
     S_t = 2 * 9.4491 * 3.7796
     l_t = 17.8051 + 3.7796 / 4 - 1.25
@@ -73,12 +78,21 @@ def test_paper_aircraft_avl_has_ground_plane():
 @pytest.mark.parametrize("z", [None, 1.0])
 def test_avl_and_toml_of_the_same_aircraft_solve_alike(paper_aircraft, z):
     """examples/paper_aircraft.avl describes the default TOML configuration (flap deflection set
-    at solve time, as AVL does): two parsers, one lattice, the same coefficients."""
+    at solve time, as AVL does): two parsers, one lattice, the same coefficients once the TOML
+    surfaces take AVL's control rule (the panels keep their spacing across the hinge; the TOML
+    default makes the hinge a panel edge: with the 20 deg flap on 8 chordwise panels that gives
+    C_L 2 % higher in free air at 7 deg, see docs/vlm_solver.md)."""
+    import dataclasses
+
     from groundeffect.aero3d import solve_vlm
 
     a = load_aircraft(EXAMPLES / "paper_aircraft.avl")
     H = None if z is None else z * 5.0
-    ref = solve_vlm(paper_aircraft.geometry, alpha=math.radians(7), height=H)
+    g = paper_aircraft.geometry
+    g = dataclasses.replace(g, surfaces=tuple(
+        dataclasses.replace(s, split_at_hinge=False, incidence_rule="normals")
+        for s in g.surfaces))
+    ref = solve_vlm(g, alpha=math.radians(7), height=H)
     avl = solve_vlm(a.geometry, alpha=math.radians(7), height=H,
                     control_deflections={"flap": math.radians(20)})
     assert avl.lattice.n_panels == ref.lattice.n_panels

@@ -8,7 +8,8 @@ import pytest
 
 from groundeffect.dynamics.linear import characteristic_polynomial
 from groundeffect.errors import InputError
-from groundeffect.flare.closed_loop import FlareController, closed_loop_polynomial
+from groundeffect.flare.closed_loop import closed_loop_polynomial
+from groundeffect.flare.law import FlareLaw
 from groundeffect.flare.root_locus import first_aperiodic_gain, root_locus_gain
 
 
@@ -18,7 +19,7 @@ def test_paper_table_variant_changes_C_R_by_the_open_loop_C_difference(paper_air
     v0^2 C_Lalpha (C_mq - C_malphadot) l_y^2 (plus no C_D term), and that one product is what
     the closed loop's C_R carries; the other coefficients agree."""
     d, p = paper_aircraft.derivatives.at(z), paper_aircraft.parameters
-    law = FlareController(0.03, 2.0)
+    law = FlareLaw(0.03, 2.0)
     eq = closed_loop_polynomial(d, p, law)
     pt = closed_loop_polynomial(d, p, law, variant="paper-table")
     open_eq = characteristic_polynomial(d, p)
@@ -40,6 +41,6 @@ def test_first_aperiodic_gain_is_the_root_locus_threshold(paper_aircraft):
     assert abs(V_pt / 0.035 - 1) < 0.2 < abs(tracked / 0.035 - 1)   # the figure's variant
     # just below and above it the pair is complex, then real
     for V, n in ((0.999 * V_pt, 4), (1.001 * V_pt, 2)):
-        r = np.roots(closed_loop_polynomial(d, p, FlareController(V, 2.0), variant="paper-table"))
+        r = np.roots(closed_loop_polynomial(d, p, FlareLaw(V, 2.0), variant="paper-table"))
         assert int(np.sum(np.abs(r.imag) > 1e-12)) == n
     assert first_aperiodic_gain(d, p, T_v=2.0, V_R_max=0.02) is None

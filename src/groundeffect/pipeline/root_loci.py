@@ -9,7 +9,8 @@ from typing import Mapping, Optional
 import numpy as np
 
 from groundeffect.dynamics.linear import POLYNOMIAL_VARIANTS
-from groundeffect.flare.closed_loop import FlareController, closed_loop_polynomial
+from groundeffect.flare.closed_loop import closed_loop_polynomial
+from groundeffect.flare.law import FlareLaw
 from groundeffect.flare.root_locus import (RootLocus, first_aperiodic_gain, P_unstable_below_z,
                                            root_locus_gain, root_locus_height)
 from groundeffect.pipeline.records import ReportInputs, StageOutput, fmt
@@ -156,7 +157,7 @@ def stage_root_loci(inputs: ReportInputs, done: Mapping[str, StageOutput]
     b2_rows = []
     for z in loci_heights:
         for V_R in sorted(set((0.0,) + tuple(opts.flare_gains))):
-            coef = closed_loop_polynomial(table.at(z), params, FlareController(V_R, opts.T_v))
+            coef = closed_loop_polynomial(table.at(z), params, FlareLaw(V_R, opts.T_v))
             b2_rows.append({"z": z, "V_R_rad_s2_m": V_R, "T_v_s": opts.T_v,
                             **{k: float(c) for k, c in zip(("A_R", "B_R", "C_R", "D_R", "E_R"),
                                                            coef)}})
