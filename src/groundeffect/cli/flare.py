@@ -30,7 +30,7 @@ def _touchdown_json(td, *, pitch_deg: float) -> dict:
 
 
 def _law_help() -> str:
-    from groundeffect.flare.law import LAW_NAMES
+    from groundeffect.flare.names import LAW_NAMES  # runs at import: no numpy here
 
     return "Flare law: " + "; ".join(f"'{k}': {v}" for k, v in LAW_NAMES.items()) + "."
 

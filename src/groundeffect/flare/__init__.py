@@ -1,13 +1,34 @@
-"""Flare control: flare laws (one protocol; the paper's Eq. 11 law is FlareLaw), closed loop (Eq. B4, Table B2), root loci vs height and gain."""
+"""Flare control: flare laws (one protocol; the paper's Eq. 11 law is FlareLaw), closed loop (Eq. B4, Table B2), root loci vs height and gain.
 
-from groundeffect.flare.closed_loop import (ClosedLoopModel, build_closed_loop,
-                                            closed_loop_polynomial, height_stabilising_gain)
-from groundeffect.flare.law import FeedbackGains, FlareControlLaw, FlareLaw, FlareState
-from groundeffect.flare.root_locus import (RootLocus, Threshold, P_unstable_below_z,
-                                           closed_loop_modes, root_locus_gain, root_locus_height)
+The names load their submodule on first use (PEP 562, :mod:`groundeffect.lazy`): the command
+line imports this package for the laws' names without numpy.
+"""
 
-__all__ = [
-    "ClosedLoopModel", "FeedbackGains", "FlareControlLaw", "FlareLaw", "FlareState", "build_closed_loop", "closed_loop_polynomial",
-    "height_stabilising_gain", "RootLocus", "Threshold", "P_unstable_below_z",
-    "closed_loop_modes", "root_locus_gain", "root_locus_height",
-]
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from groundeffect.lazy import lazy_attributes
+
+#: Public name -> submodule that defines it.
+_HOME = {
+    "ClosedLoopModel": "closed_loop", "build_closed_loop": "closed_loop",
+    "closed_loop_polynomial": "closed_loop", "height_stabilising_gain": "closed_loop",
+    "FeedbackGains": "law", "FlareControlLaw": "law", "FlareLaw": "law", "FlareState": "law",
+    "RootLocus": "root_locus", "Threshold": "root_locus", "P_unstable_below_z": "root_locus",
+    "closed_loop_modes": "root_locus", "root_locus_gain": "root_locus",
+    "root_locus_height": "root_locus",
+}
+
+__all__ = list(_HOME)
+
+if TYPE_CHECKING:  # pragma: no cover
+    from groundeffect.flare.closed_loop import (ClosedLoopModel, build_closed_loop,
+                                                closed_loop_polynomial,
+                                                height_stabilising_gain)
+    from groundeffect.flare.law import FeedbackGains, FlareControlLaw, FlareLaw, FlareState
+    from groundeffect.flare.root_locus import (P_unstable_below_z, RootLocus, Threshold,
+                                               closed_loop_modes, root_locus_gain,
+                                               root_locus_height)
+
+__getattr__, __dir__ = lazy_attributes(__name__, _HOME)

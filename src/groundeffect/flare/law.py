@@ -39,19 +39,12 @@ import numpy as np
 
 from groundeffect.aircraft import AircraftParameters
 from groundeffect.errors import InputError
+from groundeffect.flare.names import LAW_NAMES  # noqa: F401  (re-exported)
 from groundeffect.validation import require_finite, require_positive
 
 #: The paper's flare time constant t_F [s].
 T_F_PAPER = 5.0
 
-#: Names of the flare laws (``--law``; built by ``flare.laws.make_law``), the paper's first
-#: (the default), with one line each.
-LAW_NAMES: dict[str, str] = {
-    "paper": "the paper's two-term law, -V_R (dH + T_v dH_dot) (Eq. 11)",
-    "scheduled": "the two-term law with V_R and T_v scheduled on height (ln H)",
-    "attitude": "height, height-rate, pitch-attitude and pitch-rate feedback + feedforward",
-    "lqr": "LQR state feedback designed on the linear model at 13 heights + feedforward",
-}
 
 
 
