@@ -62,9 +62,11 @@ def test_zero_right_hand_side_gives_zero_circulation():
     assert np.array_equal(S.solve_circulation(W, nrm, 0.0 * onset), np.zeros(10))
 
 
-@pytest.mark.parametrize("path, growth_max", [(None, 1e3), ("examples/glider.avl", 1e3)])
-def test_real_lattices_are_far_from_the_singular_limit(path, growth_max):
-    """The default configuration and the glider deck in ground effect: a lower bound of the
+@pytest.mark.parametrize("path, z, growth_max", [(None, 0.5, 1e3),
+                                                 ("examples/glider.avl", 2.0, 1e3)])
+def test_real_lattices_are_far_from_the_singular_limit(path, z, growth_max):
+    """The default configuration and the glider deck in ground effect (its fin hangs below the
+    wing, so z = 2): a lower bound of the
     condition number, ||A|| ||Gamma|| / ||rhs||, is about 1e2 (the 4,000-vortex AR 10 deck's
     4e4), far from a singular system's 1e15."""
     from pathlib import Path
@@ -73,7 +75,7 @@ def test_real_lattices_are_far_from_the_singular_limit(path, growth_max):
 
     root = Path(__file__).resolve().parents[2]
     g = load_aircraft(None if path is None else root / path).geometry
-    system = S.assemble_vlm(g, alpha=math.radians(4.0), height=0.5 * g.c_ref)
+    system = S.assemble_vlm(g, alpha=math.radians(4.0), height=z * g.c_ref)
     p = system.placed
     n = p.normals(system.checked_deflections)
     A = np.matmul(system.W_col, n[:, :, None])[:, :, 0]
