@@ -74,12 +74,18 @@ def plot_sweep_maps(m, *, title: str = ""):
         px, py, throughout = X.ravel(), Y.ravel(), m.P_throughout.ravel()
     fig.colorbar(sc, ax=ax_hs, label=hs_label)
     fig.colorbar(sc2, ax=ax_p, label=onset_label)
-    ax_p.scatter(px[throughout == 1], py[throughout == 1], **_STABLE_THROUGHOUT)
-    ax_p.scatter(px[throughout == -1], py[throughout == -1], **_UNSTABLE_THROUGHOUT)
+    for flag, style in ((1, _STABLE_THROUGHOUT), (-1, _UNSTABLE_THROUGHOUT)):
+        if np.any(throughout == flag):
+            ax_p.scatter(px[throughout == flag], py[throughout == flag], **style)
     note = f"\n({m.note})" if m.note else ""
     ax_hs.set_title(f"Height stability HS at z = {m.z:g}{note}", fontsize=10)
     ax_p.set_title(f"Height below which the P mode is unstable{note}", fontsize=10)
     for ax in (ax_hs, ax_p):
+        if not m.scattered:
+            if m.x.size <= 12:
+                ax.set_xticks(m.x)
+            if m.y.size <= 12:
+                ax.set_yticks(m.y)
         ax.set_xlabel(m.x_name)
         ax.set_ylabel(m.y_name)
         if ax.get_legend_handles_labels()[0]:

@@ -26,6 +26,8 @@ from groundeffect.sweeps import store
 #: Rows are written at least this often [s] while cases finish, and on an interruption.
 FLUSH_SECONDS = 2.0
 MAX_WORKERS = 256
+#: How long to try a Dask scheduler before refusing its address.
+CONNECT_TIMEOUT = "5s"
 
 
 @dataclass(frozen=True)
@@ -180,6 +182,29 @@ def run_sweep(spec: SweepSpec, out: str | Path, *, workers: int = 1,
         raise InputError("parquet output needs pyarrow (pip install pyarrow); or use csv")
     folder = Path(out)
     check_out_folder(folder, spec)
+    own_client = None
+    if scheduler is not None:
+        try:
+            from distributed import Client
+        except ImportError:
+            raise InputError("--scheduler needs Dask distributed: pip install "
+                             "\"dask[distributed]\"") from None
+        try:
+            own_client = client = Client(scheduler, timeout=CONNECT_TIMEOUT)
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise InputError(f"--scheduler {scheduler}: cannot connect ({exc}); check the "
+                             "address (tcp://host:8786) and that the scheduler runs") from None
+    try:
+        return _run(spec, folder, workers=workers, client=client, progress=progress, fmt=fmt,
+                    flush_seconds=flush_seconds)
+    finally:
+        if own_client is not None:
+            own_client.close()
+
+
+def _run(spec: SweepSpec, folder: Path, *, workers: int, client: Any,
+         progress: Optional[Callable[[SweepProgress], None]], fmt: str,
+         flush_seconds: float) -> SweepResult:
     columns = tuple(row_columns([p.name for p in spec.parameters], spec.outputs))
     cases = spec.cases()
     folder.mkdir(parents=True, exist_ok=True)
@@ -193,18 +218,6 @@ def run_sweep(spec: SweepSpec, out: str | Path, *, workers: int = 1,
     resumed = len(done_ids)
     failed = len({r["case_id"] for r in kept if r.get("error")})
 
-    own_client = None
-    if scheduler is not None:
-        try:
-            from distributed import Client
-        except ImportError:
-            raise InputError("--scheduler needs Dask distributed: pip install "
-                             "\"dask[distributed]\"") from None
-        try:
-            own_client = client = Client(scheduler, timeout="10s")
-        except (OSError, TimeoutError, ValueError) as exc:
-            raise InputError(f"--scheduler {scheduler}: cannot connect ({exc}); check the "
-                             "address (tcp://host:8786) and that the scheduler runs") from None
     stream = _iter_dask(spec, todo, client) if client is not None else \
         _iter_local(spec, todo, workers)
 
@@ -236,8 +249,6 @@ def run_sweep(spec: SweepSpec, out: str | Path, *, workers: int = 1,
                 progress(SweepProgress(done, resumed, failed, len(cases), now - t0))
     finally:
         flush()  # on an interruption too: what finished is kept
-        if own_client is not None:
-            own_client.close()
     elapsed = time.perf_counter() - t0
     file = store.write_combined(folder, rows, columns, fmt)
     _write_meta(folder, spec, n_cases=len(cases), finished=True, n_failed=failed,
