@@ -36,7 +36,7 @@ def test_circular_wing_lift_slope_against_the_exact_lifting_surface_value():
     """The circular wing (A = 4/pi) is the one planform with an exact lifting-surface
     solution: CL_alpha = 1.790 per rad (Kinner 1937, confirmed by Jordan 1973; quoted from
     memory, see docs/vlm_solver.md). Tolerance 1 % (the 80-edge polygonal planform
-    and the 8 x 40 lattice; measured 1.8038, 0.8 % high)."""
+    and the 8 x 40 lattice; measured 1.7917, 0.1 % high)."""
     g = circular()
     r = solve_vlm(g, alpha=np.radians(1.0), height=None)
     # coefficients on the true disc area pi (the polygon's area differs by 6e-5)
@@ -73,7 +73,7 @@ def test_rectangular_lift_slope_against_tucks_lifting_surface_value(AR):
 def test_rectangular_wing_tends_to_lifting_line_theory_at_large_aspect_ratio():
     """Lifting-line theory is the A -> infinity limit of lifting-surface theory, with an error
     of order 1/A for rectangular wings: (CL_alpha_LL - CL_alpha_VLM) * A stays nearly constant
-    (measured 0.374, 0.370, 0.368 for A = 10, 20, 40) and at A = 40 they agree within 1.5 %
+    (measured 0.434, 0.411, 0.397 for A = 10, 20, 40) and at A = 40 they agree within 1.5 %
     (measured 0.9 %)."""
     rel = {}
     for AR in (10.0, 20.0, 40.0):
@@ -131,12 +131,19 @@ def test_symmetric_wing_gives_symmetric_gamma_and_halved_equals_full():
     np.testing.assert_allclose(half.span_ccl["wing"], full.span_ccl["wing"], rtol=1e-9)
 
 
-def test_trefftz_drag_equals_near_field_drag_for_a_flat_wing():
+@pytest.mark.parametrize("mesh_rule, rel", [("midpoint", 0.01), ("avl", 0.02)])
+def test_trefftz_drag_equals_near_field_drag_for_a_flat_wing(mesh_rule, rel):
     """Two ways to the induced drag of the same lattice: Kutta–Joukowski on the bound segments
     with the full local velocity, and the Trefftz plane. For a flat planar wing at small
-    alpha they agree to 1 %."""
-    r = solve_vlm(rectangular(n_span=40), alpha=ALPHA, height=None)
-    assert r.CD_near_field == pytest.approx(r.CDi, rel=0.01)
+    alpha they agree to 1 % with the velocity at the segment midpoints (the classic rule),
+    2 % at AVL's force points (the control-point station, off the middle of a cosine strip;
+    measured 1.7 %)."""
+    import dataclasses
+
+    g = rectangular(n_span=40)
+    g = dataclasses.replace(g, surfaces=(dataclasses.replace(g.wing, mesh_rule=mesh_rule),))
+    r = solve_vlm(g, alpha=ALPHA, height=None)
+    assert r.CD_near_field == pytest.approx(r.CDi, rel=rel)
     assert r.CD == r.CDi
 
 
@@ -156,3 +163,24 @@ def test_elevator_down_adds_tail_lift_and_pitches_nose_down():
                    control_deflections={"elevator": np.radians(5.0)})
     assert rd.CL_surface["tail"] > r0.CL_surface["tail"]
     assert rd.Cm < r0.Cm  # trailing-edge-down elevator: nose down
+
+
+def test_avl_control_point_rule_converges_faster_than_the_midpoint_rule():
+    """tools/mesh_convergence.py (the table in docs/vlm_solver.md): on the flat AR 10 wing with
+    sine spacing the midpoint rule converges at first order (its error halves with each
+    doubling of the strips), while AVL's rule (control point in the middle of the strip in the
+    spacing variable) is within 0.02 % of the 160-strip value already at 10 strips."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+    from mesh_convergence import lift_slope
+
+    ref = lift_slope(160, "avl")
+    avl = np.array([lift_slope(n, "avl") for n in (10, 20, 40)])
+    mid = np.array([lift_slope(n, "midpoint") for n in (10, 20, 40)])
+    assert np.all(np.abs(avl / ref - 1) < 2e-4)
+    err = mid / ref - 1
+    assert np.all(err > 1e-3)
+    ratio = err[:-1] / err[1:]
+    assert np.all((ratio > 1.8) & (ratio < 2.2)), ratio  # first order

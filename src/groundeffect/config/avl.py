@@ -21,12 +21,17 @@ as metres):
   listed in ``Aircraft.raw["avl"]["ignored_controls"]`` as ``surface.control``. ``COMPONENT``/``INDEX``, ``NOWAKE``, ``NOALBE``, ``NOLOAD``,
   ``CLAF``, ``CDCL``, ``DESIGN`` and ``BODY`` blocks are read and ignored (the vortex lattice
   here has no bodies and no profile-drag polar).
-- Spacing: AVL's 1 (cosine) -> ``"cosine"``, 0 and 3 (uniform) -> ``"uniform"``, 2 (sine) ->
-  ``"cosine"`` (nearest spacing the lattice offers); counts are honoured exactly: ``Nspan`` of
-  the surface, else the sum of the sections' ``Nspan``.
-- Vertical surfaces (sections at one y, spread in z: fins) are left out: in symmetric flight a
-  fin in the plane of symmetry carries no load. Their names are listed in
-  ``Aircraft.raw["avl"]["ignored_surfaces"]``.
+- Spacing and counts as AVL defines them (:mod:`groundeffect.geometry.spacing`): Cspace and
+  Sspace kept with sign and fractional blends; ``Nspan Sspace`` of the surface, else each
+  SECTION's for its interval (``LiftingSurface.span_intervals``). The lattice takes AVL's rules
+  for ``.avl`` input: Ainc tilts the normals (``incidence_rule="normals"``) and control
+  panels keep their spacing across the hinge (``split_at_hinge=False``).
+- Vertical surfaces (sections at one y, spread in z: fins, endplates) are kept and solved
+  with their ground images. A surface in the plane y = 0 (a centreline fin) is its own mirror
+  image and is not duplicated (``Aircraft.raw["avl"]["centreline_surfaces"]``); in symmetric
+  flight it carries no load, but its presence makes the lattice solve both halves. Controls
+  on surfaces with vertical parts (rudders) have no effect in symmetric flight and are left
+  out (``ignored_controls``). ``ignored_surfaces`` stays empty (kept for callers).
 
 The surface of largest planform area is the wing; the others are tails.
 
@@ -55,10 +60,14 @@ _KEYWORDS = ("SURF", "SECT", "NACA", "AFIL", "AIRF", "CONT", "YDUP", "SCAL", "TR
              "COMP", "INDE", "NOWA", "NOAL", "NOLO", "CLAF", "CDCL", "DESI", "BODY", "BFIL")
 
 
-def _spacing(value: float) -> str:
-    """AVL spacing parameter -> lattice spacing name (see module docstring)."""
-    k = int(round(abs(value)))
-    return "uniform" if k in (0, 3) else "cosine"
+def _spacing(path: Path, name: str, label: str, value: float) -> float:
+    """AVL's spacing parameter, kept as AVL defines it (sign and fractional blends; see
+    :mod:`groundeffect.geometry.spacing`); refused outside [-3, 3]."""
+    if not -3.0 <= value <= 3.0:
+        raise ConfigError(f"{path}: surface {name!r}: {label} = {value:g} must be in [-3, 3] "
+                          "(AVL: 0 uniform, 1 cosine, 2 sine, -2 sine fine at the end, 3 "
+                          "uniform, fractions blend)")
+    return float(value)
 
 
 class _Lines:
@@ -142,9 +151,12 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
         if label != "Cspace" and v != int(v):
             raise ConfigError(f"{lines.path}: surface {name.strip()!r}: {label} = {v:g} must be "
                               "a whole number of panels")
-    surf = {"name": name.strip(), "n_chord": int(vals[0]), "chord_spacing": _spacing(vals[1]),
+    sname = name.strip()
+    surf = {"name": sname, "n_chord": int(vals[0]),
+            "chord_spacing": _spacing(lines.path, sname, "Cspace", vals[1]),
             "n_span": int(vals[2]) if len(vals) >= 4 else None,
-            "span_spacing": _spacing(vals[3]) if len(vals) >= 4 else None,
+            "span_spacing": (_spacing(lines.path, sname, "Sspace", vals[3])
+                             if len(vals) >= 4 else None),
             "ydup": None, "scale": (1.0, 1.0, 1.0), "translate": (0.0, 0.0, 0.0),
             "angle": 0.0, "sections": []}
     if surf["n_chord"] < 1:
@@ -180,6 +192,8 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
                                   "be a whole number of strips")
             section = {"xyz": tuple(v[:3]), "chord": v[3], "ainc": v[4],
                        "n_span": int(v[5]) if len(v) >= 7 else None,
+                       "span_spacing": (_spacing(lines.path, name.strip(), "SECTION Sspace",
+                                                 v[6]) if len(v) >= 7 else None),
                        "camber": CamberLine.flat(), "controls": [], "line": lineno}
             surf["sections"].append(section)
         elif kw in ("NACA", "AFIL", "AIRF", "CONT"):
@@ -262,13 +276,16 @@ def _build_surface(path: Path, s: dict, iysym: bool) -> LiftingSurface | None:
                               "between -90 and 90 deg; give it in degrees")
     ys = np.array([p[1] for p in pts])
     zs = np.array([p[2] for p in pts])
-    if np.ptp(ys) < 1e-6 * max(np.ptp(zs), 1e-12) or np.ptp(ys) == 0.0:
-        return None  # a fin: no load in symmetric flight
-    order = np.argsort(ys) if ys[-1] < ys[0] else np.arange(len(ys))
-    if np.any(np.diff(ys[order]) <= 0):
+    order = np.arange(len(ys))[::-1] if ys[-1] < ys[0] else np.arange(len(ys))
+    if np.any(np.diff(ys[order]) < 0) or np.any(
+            np.hypot(np.diff(ys[order]), np.diff(zs[order])) <= 0):
         raise ConfigError(f"{path}: surface {s['name']!r}: section Yle = {ys.tolist()} must be "
-                          "monotonic along the span (root to tip)")
-    symmetric = iysym or s["ydup"] is not None
+                          "monotonic along the span (root to tip) and consecutive sections "
+                          f"apart in y or z (Zle = {zs.tolist()})")
+    # a surface in the plane y = 0 (a centreline fin) is its own mirror image: not duplicated
+    centreline = bool(np.all(np.abs(ys) <= 1e-9))
+    s["centreline"] = centreline
+    symmetric = (iysym or s["ydup"] is not None) and not centreline
     if s["ydup"] is not None and abs(s["ydup"]) > 1e-12:
         raise ConfigError(f"{path}: surface {s['name']!r}: YDUPLICATE {s['ydup']:g}: only "
                           "duplication about y = 0 is supported")
@@ -289,6 +306,10 @@ def _build_surface(path: Path, s: dict, iysym: bool) -> LiftingSurface | None:
         for cname, *_ in secs[k]["controls"]:
             if cname not in names:
                 names.append(cname)
+    if names and np.any(np.diff(ys[order]) == 0):
+        # a rudder on a fin or endplate: no effect in symmetric flight
+        s.setdefault("ignored_controls", []).extend(names)
+        names = []
     ordered = [secs[k] for k in order]
     for cname in names:
         idx = [i for i, sec in enumerate(ordered) if any(c[0] == cname for c in sec["controls"])]
@@ -321,17 +342,32 @@ def _build_surface(path: Path, s: dict, iysym: bool) -> LiftingSurface | None:
                                        y_end=sections[runs[-1] + 1].y, gain=float(gains[0])))
     n_span = s["n_span"]
     span_spacing = s["span_spacing"]
+    intervals = None
     if n_span is None:
-        counts = [sec["n_span"] for sec in ordered[:-1]]
-        if any(c is None for c in counts):
+        # AVL's per-SECTION Nspan Sspace: each interval from its inboard section's values
+        first = [ordered[i] if order[0] == 0 else ordered[i + 1] for i in range(len(ordered) - 1)]
+        if any(sec["n_span"] is None for sec in first):
             raise ConfigError(f"{path}: surface {s['name']!r}: give Nspan Sspace on the SURFACE "
                               "line or on every SECTION but the last")
-        n_span, span_spacing = int(sum(counts)), "cosine"
+        reverse = order[0] != 0
+        for sec in first:
+            if sec["n_span"] < 1:
+                raise ConfigError(f"{path}: line {sec['line']}: surface {s['name']!r} SECTION "
+                                  f"Nspan = {sec['n_span']} must be >= 1")
+        # described tip to root in the file: the mirrored distribution is -Sspace
+        intervals = tuple((int(sec["n_span"]),
+                           -sec["span_spacing"] if reverse else sec["span_spacing"])
+                          for sec in first)
+        n_span, span_spacing = int(sum(n for n, _ in intervals)), 1.0
+    elif order[0] != 0:
+        span_spacing = -span_spacing
     try:
         return LiftingSurface(name=s["name"], sections=tuple(sections),
                               controls=tuple(controls), symmetric=symmetric,
                               n_chord=s["n_chord"], n_span=int(n_span),
-                              chord_spacing=s["chord_spacing"], span_spacing=span_spacing)
+                              chord_spacing=s["chord_spacing"], span_spacing=span_spacing,
+                              span_intervals=intervals, incidence_rule="normals",
+                              split_at_hinge=False)
     except GeometryError as exc:
         raise ConfigError(f"{path}: surface {s['name']!r}: {exc}") from None
 
@@ -382,13 +418,9 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
             raise ConfigError(f"{p}: line {lineno}: expected SURFACE or BODY, got {line!r}")
     surfaces, ignored, ignored_controls = [], [], []
     for s in raw_surfaces:
-        built = _build_surface(p, s, int(iysym) == 1)
-        if built is None:
-            ignored.append(s["name"])
-        else:
-            surfaces.append(built)
-            ignored_controls += [f"{s['name']}.{c}" for c in s.get("ignored_controls", [])]
-    if not surfaces:
+        surfaces.append(_build_surface(p, s, int(iysym) == 1))
+        ignored_controls += [f"{s['name']}.{c}" for c in s.get("ignored_controls", [])]
+    if not surfaces or max(srf.area() for srf in surfaces) <= 0.0:
         raise ConfigError(f"{p}: no horizontal lifting surface found; the file needs a wing")
     surfaces.sort(key=lambda srf: -srf.area())
     try:
@@ -405,7 +437,8 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
                               f"(height {ground:g}); set Zsym below the wing")
     info = {"title": title, "Mach": mach, "iYsym": int(iysym), "iZsym": int(izsym),
             "Zsym": zsym, "CDp": cdp, "Yref": yref, "ground_height_m": ground,
-            "ignored_surfaces": ignored, "ignored_controls": ignored_controls}
+            "ignored_surfaces": ignored, "ignored_controls": ignored_controls,
+            "centreline_surfaces": [s["name"] for s in raw_surfaces if s.get("centreline")]}
     return geometry, info
 
 
