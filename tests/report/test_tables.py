@@ -62,5 +62,5 @@ def test_comparison_uses_tabulated_numbers_and_interpolates_between(paper_aircra
     assert rows[("CL_alpha", 10.0)]["paper"] == 5.79          # exact, not 5.789999...
     assert rows[("CL_alpha", 10.0)]["computed"] == other.columns["CL_alpha"][-1]
     assert rows[("CL_alpha", 2.0)]["computed"] == pytest.approx(other.value("CL_alpha", 2.0))
-    assert rows[("CL_alpha", 0.5)]["computed"] == pytest.approx(
-        other.value("CL_alpha", 0.5, extrapolate=True))
+    # z = 0.5 is below the computed table (0.7): left out, never extrapolated (issue 12)
+    assert ("CL_alpha", 0.5) not in rows

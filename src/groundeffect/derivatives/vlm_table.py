@@ -29,16 +29,18 @@ error.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import Any, Sequence
 
 import numpy as np
 
+from groundeffect.derivatives.clearance import check_clearance, trim_clearance
 from groundeffect.derivatives.table import DerivativeSet, DerivativeTable
 from groundeffect.derivatives.trim import (TRIM_CONTROL, TrimPoint, solve_trim, with_deflection,
                                            with_incidence)
-from groundeffect.errors import InputError
+from groundeffect.errors import GeometryError, InputError
 from groundeffect.geometry.planform import AircraftGeometry, LiftingSurface
 
 #: Heights of Table A1.
@@ -73,7 +75,8 @@ class HeightDerivatives:
     ``deps_dalpha``: the downwash gradient used for C_malphadot [-];
     ``deps_dalpha_aircraft``: the static one of the whole aircraft rotated about the c.g. [-];
     ``Cm_it``: dC_m/d(tail angle of attack) used for C_malphadot [1/rad];
-    ``tail_arm``: l_t [m].
+    ``tail_arm``: l_t [m]. ``clearance``: the
+    :class:`~groundeffect.derivatives.clearance.Clearance` of the trim (None if not checked).
     """
 
     z: float
@@ -85,6 +88,7 @@ class HeightDerivatives:
     Cm_it: float
     tail_arm: float
     deps_dalpha_aircraft: float = float("nan")
+    clearance: Any = None
 
     @property
     def static_margin(self) -> float:
@@ -227,7 +231,8 @@ def _check_height(zk) -> float:
 def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: float | None,
                               steps: Steps, control: str | None, alphadot: str):
     """Trim in free air, fix the profile drag, then trim and differentiate at each height from
-    the highest down (each trim starts from the one above). Returns (free, profile_CD, results)
+    the highest down (each trim starts from the one above); a trim that leaves less ground
+    clearance than :mod:`groundeffect.derivatives.clearance` asks is refused. Returns (free, profile_CD, results)
     with results in descending z."""
     g = _check_reference(aircraft)
     zs = [_check_height(zk) for zk in zs]
@@ -238,13 +243,23 @@ def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: floa
     results = []
     for zk in sorted(zs, reverse=True):
         guess = results[-1].trim if results else free
-        trim = solve_trim(g, CL_target=CL_0, height=zk * g.c_ref, control=control,
-                          alpha_guess=guess.alpha,
-                          deflection_guess=0.0 if math.isnan(guess.deflection)
-                          else guess.deflection, jacobian_guess=guess.jacobian)
-        results.append(derivatives_at(g, z=zk, CL_0=CL_0, profile_CD=profile_CD,
-                                      control=control, steps=steps, trim=trim,
-                                      alphadot=alphadot))
+        try:
+            trim = solve_trim(g, CL_target=CL_0, height=zk * g.c_ref, control=control,
+                              alpha_guess=guess.alpha,
+                              deflection_guess=0.0 if math.isnan(guess.deflection)
+                              else guess.deflection, jacobian_guess=guess.jacobian)
+        except GeometryError as exc:
+            above = results[-1].clearance if results else None
+            hint = (f"; the lowest valid height is about z = {above.lowest_valid_z:.3g} (from "
+                    f"the trim at z = {above.z:.4g}): give heights above it"
+                    if above is not None else "; give a larger height")
+            raise GeometryError(f"height z = {zk:g} is below the lowest valid height: trimming "
+                                f"there puts the aircraft into the ground ({exc}){hint}"
+                                ) from None
+        clearance = check_clearance(trim_clearance(trim, g.c_ref))
+        hd = derivatives_at(g, z=zk, CL_0=CL_0, profile_CD=profile_CD, control=control,
+                            steps=steps, trim=trim, alphadot=alphadot)
+        results.append(dataclasses.replace(hd, clearance=clearance))
     return free, float(profile_CD), results
 
 
@@ -336,16 +351,24 @@ def paper_table() -> DerivativeTable:
 
 
 def compare_with_paper(result: VLMDerivatives) -> dict[str, Any]:
-    """Both tables at the paper's heights, by derivative name: {name: {"z": [...],
-    "vlm": [...], "paper": [...]}}; the VLM table is interpolated only if its heights differ."""
+    """Both tables by derivative name: {name: {"z": paper heights, "paper": [...], "vlm": the
+    VLM table at the paper's heights (interpolated only if its heights differ; None where a
+    paper height is outside the VLM table: never extrapolated), "vlm_z": the VLM table's own
+    heights, "vlm_own": its values there}}."""
     paper = paper_table()
     zs = paper.z[::-1]
+    table = result.table
+    tol = 1e-12 * table.z_max
+    inside = (zs >= table.z_min - tol) & (zs <= table.z_max + tol)
     out: dict[str, Any] = {}
     for name in ("CL_alpha", "CL_z", "CD_alpha", "CD_z", "Cm_alpha", "Cm_z", "Cm_alphadot",
                  "Cm_q", "HS"):
-        out[name] = {"z": zs.tolist(),
-                     "vlm": np.atleast_1d(result.table.value(name, zs, extrapolate=True)).tolist(),
-                     "paper": np.atleast_1d(paper.value(name, zs)).tolist()}
+        vlm = [float(table.value(name, float(zk))) if ok else None
+               for zk, ok in zip(zs, inside)]
+        out[name] = {"z": zs.tolist(), "vlm": vlm,
+                     "paper": np.atleast_1d(paper.value(name, zs)).tolist(),
+                     "vlm_z": table.z[::-1].tolist(),
+                     "vlm_own": np.asarray(table.column(name))[::-1].tolist()}
     return out
 
 

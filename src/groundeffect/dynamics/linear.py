@@ -40,6 +40,17 @@ POLYNOMIAL_VARIANTS: tuple[str, ...] = ("equations", "paper-table")
 INPUT_NAMES: tuple[str, ...] = ("delta_Cm", "delta_T_over_W")
 
 
+#: Time units of :meth:`LinearModel.to_state_space`.
+TIME_UNITS: tuple[str, ...] = ("tau", "s")
+
+
+def system_name(prefix: str, z: float, time_unit: str = "tau") -> str:
+    """A python-control system name for height z: letters, digits and '_' only (python-control
+    refuses '.'), e.g. ``longitudinal_z0p26`` or ``longitudinal_z0p26_per_s``."""
+    text = f"{z:g}".replace(".", "p").replace("-", "m").replace("+", "")
+    return f"{prefix}_z{text}" + ("_per_s" if time_unit == "s" else "")
+
+
 class LinearSystemAtHeight:
     """What every linear model at one height offers (mixed into frozen dataclasses that hold
     ``A``, ``derivatives`` and ``parameters``): its height, unit of time and eigenvalues."""
@@ -57,6 +68,10 @@ class LinearSystemAtHeight:
     def eigenvalues(self) -> np.ndarray:
         """Eigenvalues of A per tau (complex, sorted by real part then imaginary part)."""
         return sorted_roots(np.linalg.eigvals(self.A))
+
+    def eigenvalues_per_s(self) -> np.ndarray:
+        """Eigenvalues per second [1/s]: the eigenvalues per tau divided by t_n."""
+        return self.eigenvalues() / self.t_n
 
 
 @dataclass(frozen=True)
@@ -78,14 +93,20 @@ class LinearModel(LinearSystemAtHeight):
         """Coefficients [A, B, C, D, E, F] of Eq. B1, highest power of s (per tau) first."""
         return characteristic_polynomial(self.derivatives, self.parameters, variant=variant)
 
-    def to_state_space(self):
-        """A ``control.StateSpace`` (time unit tau) with inputs :data:`INPUT_NAMES` and the full
-        state as output."""
+    def to_state_space(self, time_unit: str = "tau"):
+        """A ``control.StateSpace`` with inputs :data:`INPUT_NAMES` and the full state as
+        output. ``time_unit``: ``"tau"`` (d/dtau, the paper's) or ``"s"`` (d/dt = (1/t_n)
+        d/dtau: A and B divided by t_n, so poles are per second)."""
         import control
 
-        return control.ss(self.A, self.B, np.eye(5), np.zeros((5, 2)),
+        if time_unit not in TIME_UNITS:
+            raise InputError(f"time_unit {time_unit!r} is unknown; use one of "
+                             f"{', '.join(TIME_UNITS)}")
+        scale = 1.0 if time_unit == "tau" else 1.0 / self.t_n
+        return control.ss(self.A * scale, self.B * scale, np.eye(5), np.zeros((5, 2)),
                           inputs=list(INPUT_NAMES), outputs=list(STATE_NAMES),
-                          states=list(STATE_NAMES), name=f"longitudinal_z{self.z:g}")
+                          states=list(STATE_NAMES),
+                          name=system_name("longitudinal", self.z, time_unit))
 
 
 def _trim_speed(derivatives: DerivativeSet) -> float:

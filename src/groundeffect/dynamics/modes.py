@@ -136,14 +136,9 @@ def _match(previous: np.ndarray, new: np.ndarray) -> np.ndarray:
 
 def _step_is_clear(previous: np.ndarray, matched: np.ndarray, labels: np.ndarray) -> bool:
     move = np.abs(matched - previous)
-    for i in range(previous.size):
-        other = labels != labels[i]
-        if not np.any(other):
-            continue
-        gap = np.min(np.abs(previous[other] - previous[i]))
-        if move[i] > 0.5 * gap:
-            return False
-    return True
+    other = labels[:, None] != labels[None, :]
+    dist = np.where(other, np.abs(previous[:, None] - previous[None, :]), np.inf)
+    return bool(np.all(move <= 0.5 * dist.min(axis=1)))
 
 
 def track_roots(roots_of: Callable[[float], np.ndarray], s_values: Sequence[float],
@@ -198,6 +193,41 @@ def continue_roots(roots_of: Callable[[float], np.ndarray], s0: float, s1: float
     return track_roots(roots_of, [s0, s1], labels, start=start, max_depth=20)[1][-1]
 
 
+def pair_labels(roots: np.ndarray, labels: np.ndarray) -> np.ndarray:
+    """``labels`` with every complex-conjugate pair under one name.
+
+    Continuation carries names along a path; where two real roots of different modes meet and
+    leave the real axis as a complex pair, it would name the pair half one mode, half the
+    other. A pair is one mode: it takes the faster name of the two (order of
+    :data:`MODE_NAMES`), and the real root that had that name takes the other one, so each
+    mode keeps its number of roots."""
+    roots = np.asarray(roots, dtype=complex)
+    out = np.array(labels, dtype=object)
+    rank = {n: k for k, n in enumerate(MODE_NAMES)}
+    for _ in range(roots.size):
+        fixed = True
+        for i in range(roots.size):
+            if roots[i].imag <= 0.0:
+                continue
+            gap = np.abs(roots - np.conj(roots[i]))
+            gap[i] = np.inf
+            j = int(np.argmin(gap))
+            if out[i] == out[j] or gap[j] > 1e-8 * max(1.0, abs(roots[i])):
+                continue
+            keep, other = sorted((out[i], out[j]), key=lambda n: rank.get(n, len(rank)))
+            moved = i if out[i] == other else j
+            partners = [k for k in range(roots.size)
+                        if k not in (i, j) and out[k] == keep]
+            if not partners:
+                continue
+            out[moved] = keep
+            out[partners[0]] = other
+            fixed = False
+        if fixed:
+            break
+    return out
+
+
 def modes_from_roots(roots: np.ndarray, labels: np.ndarray, t_n: float) -> tuple[Mode, ...]:
     """Group labelled roots into :class:`Mode` objects in the order of :data:`MODE_NAMES`."""
     modes = []
@@ -209,7 +239,7 @@ def modes_from_roots(roots: np.ndarray, labels: np.ndarray, t_n: float) -> tuple
     return tuple(modes)
 
 
-def _homotopy_steps(n: int = 40) -> np.ndarray:
+def _homotopy_steps(n: int = 10) -> np.ndarray:
     return np.linspace(0.0, 1.0, n + 1)
 
 
@@ -230,12 +260,12 @@ def identify_modes(derivatives: DerivativeSet, parameters: AircraftParameters, *
     if variant not in POLYNOMIAL_VARIANTS:
         raise InputError(f"polynomial variant {variant!r} is unknown; use one of "
                          f"{', '.join(POLYNOMIAL_VARIANTS)}")
-    free = derivatives.without_ground_effect()
+    # A is affine in (C_Lz, C_Dz, C_mz), so scaling them by s is A0 + s (A1 - A0), exactly
+    A0 = build_linear_model(derivatives.without_ground_effect(), parameters).A
+    dA = build_linear_model(derivatives, parameters).A - A0
 
     def roots_of(s: float) -> np.ndarray:
-        d = derivatives.replace(CL_z=s * derivatives.CL_z, CD_z=s * derivatives.CD_z,
-                                Cm_z=s * derivatives.Cm_z) if s > 0 else free
-        return np.linalg.eigvals(build_linear_model(d, parameters).A)
+        return np.linalg.eigvals(A0 + s * dA)
 
     r0 = roots_of(0.0)
     labels = reference_labels(r0)
@@ -247,7 +277,7 @@ def identify_modes(derivatives: DerivativeSet, parameters: AircraftParameters, *
         _, path = track_roots(lambda s: np.roots((1 - s) * p_eq + s * p_v), _homotopy_steps(),
                               labels, start=end)
         end = path[-1]
-    return modes_from_roots(end, labels, parameters.t_n)
+    return modes_from_roots(end, pair_labels(end, labels), parameters.t_n)
 
 
 def mode_by_name(modes: Sequence[Mode], name: str) -> Mode:

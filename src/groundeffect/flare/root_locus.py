@@ -124,9 +124,14 @@ def _mode_functions(labels, name):
     return max_real, discriminant
 
 
-def _find_thresholds(roots_of, s, roots, labels, *, forward_sign: float = 1.0):
+def _find_thresholds(roots_of, s, roots, labels, *, forward_sign: float = 1.0, ordered=None):
     """Root-find sign changes of each mode's max real part and pair discriminant between
-    consecutive path points; ``roots_of`` gives the unordered roots at any parameter value."""
+    consecutive path points; ``roots_of`` gives the unordered roots at any parameter value.
+    ``ordered(x, s0, start)``: the roots at x in the branch order of ``start`` (the roots at
+    s0); default: continued along the path from s0."""
+    if ordered is None:
+        def ordered(x, s0, start):
+            return continue_roots(roots_of, s0, x, start, labels)
     found: list[Threshold] = []
     for name in dict.fromkeys(labels):
         for kind, fn_index in (("stability", 0), ("aperiodic", 1)):
@@ -141,8 +146,8 @@ def _find_thresholds(roots_of, s, roots, labels, *, forward_sign: float = 1.0):
                 start = roots[k]
 
                 def g(x, start=start, s0=s[k], fn=fn):
-                    # follow the branches from the grid point to x (short path), evaluate there
-                    return fn(continue_roots(roots_of, s0, x, start, labels))
+                    # the branches at x in the order of the grid point's, evaluated there
+                    return fn(ordered(x, s0, start))
 
                 try:
                     x = brentq(g, s[k], s[k + 1], xtol=1e-12, rtol=1e-10)
@@ -219,13 +224,38 @@ def _labels_at(d: DerivativeSet, parameters: AircraftParameters, roots: np.ndarr
     return out
 
 
+def _ordered_as_modes(roots: np.ndarray, names: np.ndarray, labels, previous) -> np.ndarray:
+    """``roots`` (named ``names`` by :func:`identify_modes`) placed in the branch columns
+    ``labels``; within one mode, each root goes to the column whose ``previous`` root is
+    nearest (minimum total distance)."""
+    from scipy.optimize import linear_sum_assignment
+
+    labels = np.asarray(labels, dtype=object)
+    row = np.empty(len(labels), dtype=complex)
+    for name in dict.fromkeys(labels):
+        cols = np.flatnonzero(labels == name)
+        vals = np.asarray(roots)[np.asarray(names, dtype=object) == name]
+        if vals.size != cols.size:
+            raise SolverError(f"the {name} mode has {vals.size} roots here but {cols.size} "
+                              "at the start of the locus; the modes could not be followed")
+        if previous is None:
+            vals = vals[np.lexsort((vals.imag, vals.real))]
+            row[cols] = vals
+        else:
+            _, pick = linear_sum_assignment(np.abs(previous[cols][:, None] - vals[None, :]))
+            row[cols] = vals[pick]
+    return row
+
+
 def root_locus_height(table: DerivativeTable, parameters: AircraftParameters, *,
                       z_start: float = 10.0, z_end: float = 0.5, n: int = 120,
                       variant: str = "equations", extrapolate: bool = False) -> RootLocus:
     """Roots of the open loop (Eq. B1) as z goes from ``z_start`` down to ``z_end`` (Fig. 5).
 
-    Points are spaced evenly in ln z. Labels at ``z_start`` come from
-    :func:`~groundeffect.dynamics.modes.identify_modes`. Thresholds report, for decreasing z,
+    Points are spaced evenly in ln z. At every height the roots are named as
+    :func:`~groundeffect.dynamics.modes.identify_modes` names them there (what ``groundeffect
+    modes`` prints), so a complex pair is never half one mode and half another; within a mode
+    the roots are ordered by nearness to the previous height's. Thresholds report, for decreasing z,
     where each mode becomes unstable/stable or aperiodic/oscillatory.
     """
     for name, v in (("z_start", z_start), ("z_end", z_end)):
@@ -238,9 +268,25 @@ def root_locus_height(table: DerivativeTable, parameters: AircraftParameters, *,
     grid[0], grid[-1] = z_start, z_end
     r0 = roots_of(grid[0])
     labels = _labels_at(table.at(grid[0], extrapolate=extrapolate), parameters, r0, variant)
-    s, roots = track_roots(roots_of, grid, labels)
-    thresholds = _find_thresholds(roots_of, s, roots, labels, forward_sign=-1.0)
-    s, roots = track_roots(roots_of, _refined(grid, thresholds), labels)
+
+    def ordered(x, s0, start):
+        # named at x as `modes` names them there (identify_modes), not by continuation, so
+        # the locus and `groundeffect modes` agree at every height
+        r = roots_of(x)
+        return _ordered_as_modes(r, _labels_at(table.at(x, extrapolate=extrapolate),
+                                               parameters, r, variant), labels, start)
+
+    def rows(zs):
+        out, prev = [], None
+        for x in zs:
+            prev = ordered(x, None, prev)
+            out.append(prev)
+        return np.asarray(zs, dtype=float), np.vstack(out)
+
+    s, roots = rows(grid)
+    thresholds = _find_thresholds(roots_of, s, roots, labels, forward_sign=-1.0,
+                                  ordered=ordered)
+    s, roots = rows(_refined(grid, thresholds))
     return RootLocus(parameter_name="z", parameter=s, roots=roots, labels=tuple(labels),
                      t_n=parameters.t_n, variant=variant, thresholds=thresholds)
 

@@ -111,7 +111,8 @@ def plot_root_locus_height(locus, *, title_suffix: str = ""):
                      textcoords="axes fraction", fontsize=8.5, color=MODE_STYLE["P"]["color"])
     ax.set_title("all branches")
     axz.set_title("zoom: P and aperiodic branches")
-    _legend(fig, ax, "o start (z = 10)   ■ end (z = 0.5)   arrows: z decreasing")
+    _legend(fig, ax, f"o start (z = {locus.parameter[0]:g})   ■ end (z = {locus.parameter[-1]:g})"
+                     "   arrows: z decreasing")
     fig.suptitle(f"Fig. 5  Root-locus branches vs height, z = H/c̄ from "
                  f"{locus.parameter[0]:g} to {locus.parameter[-1]:g} (open loop, Eq. B1"
                  f"{', ' + locus.variant if locus.variant != 'equations' else ''}){title_suffix}",

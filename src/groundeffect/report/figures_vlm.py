@@ -111,7 +111,9 @@ def plot_table_comparison(comparison: Mapping[str, Mapping[str, list]], *, CL_0:
     for k, name in enumerate(names):
         ax = axes[k // ncols, k % ncols]
         d = comparison[name]
-        ax.semilogx(d["z"], d["vlm"], "o-", label="vortex lattice")
+        # the vortex lattice at the heights it was computed at: never extrapolated
+        ax.semilogx(d.get("vlm_z", d["z"]), d.get("vlm_own", d["vlm"]), "o-",
+                    label="vortex lattice")
         ax.semilogx(d["z"], d["paper"], "s--", label="paper Table A1")
         ax.axhline(0.0, color="0.6", lw=0.8)
         ax.set_title(_NAMES_TEX.get(name, name), fontsize=10)

@@ -103,20 +103,23 @@ def hs_table(table) -> Table:
 
 def _at(table, name: str, z: float) -> float:
     """A table's value at z: the tabulated number at one of its heights (no round-off from
-    the interpolant), else the interpolated one (extrapolated if need be)."""
+    the interpolant), else the interpolated one (never extrapolated: InputError outside)."""
     hit = np.flatnonzero(table.z == z)
     if hit.size:
         return float(np.asarray(table.column(name))[hit[0]])
-    return float(table.value(name, z, extrapolate=True))
+    return float(table.value(name, z))
 
 
 def comparison_table(paper, computed, *, name: str, title: str, note: str = "") -> Table:
     """Two derivative tables side by side at the paper table's heights: for each derivative
-    and height the paper's value, the computed one and their difference."""
+    and height the paper's value, the computed one and their difference. Heights outside the
+    computed table are left out (never extrapolated)."""
     rows = []
+    zs = [float(z) for z in paper.z[::-1]
+          if computed.z_min * (1 - 1e-12) <= z <= computed.z_max * (1 + 1e-12)]
     for n in _DERIVATIVES + ("HS",):
-        for z in paper.z[::-1]:
-            p, c = _at(paper, n, float(z)), _at(computed, n, float(z))
+        for z in zs:
+            p, c = _at(paper, n, z), _at(computed, n, z)
             rows.append((n, float(z), p, c, c - p))
     return Table(name=name, title=title,
                  columns=("derivative", "z", "paper", "computed", "computed_minus_paper"),
