@@ -90,7 +90,7 @@ def test_table_A1_comparison_never_extrapolates(paper_aircraft):
 
     low = DerivativeTable.from_sets([paper_aircraft.derivatives.at(z) for z in (1.0, 0.7, 0.5)])
     result = VLMDerivatives(heights=(), free_air=None, profile_CD=0.0, table=low)
-    cmp = compare_with_paper(result)
+    cmp = compare_with_paper(result, paper_aircraft.derivatives)
     assert cmp["HS"]["z"] == [10.0, 5.0, 2.0, 1.0, 0.5]
     assert cmp["HS"]["vlm"][:3] == [None, None, None]
     assert cmp["HS"]["vlm"][3] == pytest.approx(float(low.HS[-1]))

@@ -343,19 +343,12 @@ def sweep_alpha(geometry: AircraftGeometry, *, alphas: Sequence[float],
     return AlphaSweep(alpha=a, z=zs, CL=CL, CD=CD, Cm=Cm, HS=HS)
 
 
-def paper_table() -> DerivativeTable:
-    """Table A1 of the paper (errata applied), from the embedded configuration."""
-    from groundeffect.config import load_aircraft
-
-    return load_aircraft(None).derivatives
-
-
-def compare_with_paper(result: VLMDerivatives) -> dict[str, Any]:
+def compare_with_paper(result: VLMDerivatives, paper: DerivativeTable) -> dict[str, Any]:
     """Both tables by derivative name: {name: {"z": paper heights, "paper": [...], "vlm": the
     VLM table at the paper's heights (interpolated only if its heights differ; None where a
     paper height is outside the VLM table: never extrapolated), "vlm_z": the VLM table's own
-    heights, "vlm_own": its values there}}."""
-    paper = paper_table()
+    heights, "vlm_own": its values there}}. ``paper``: Table A1
+    (``load_aircraft(None).derivatives``, errata applied)."""
     zs = paper.z[::-1]
     table = result.table
     tol = 1e-12 * table.z_max
@@ -397,13 +390,14 @@ class VLMFigureData:
     comparison: dict
 
 
-def figure_data(aircraft, result: VLMDerivatives, *,
+def figure_data(aircraft, result: VLMDerivatives, *, paper: DerivativeTable,
                 fig4_heights: Sequence[float | None] = (None, 2.0, 1.0, 0.5),
                 fig4_alphas_deg: Sequence[float] = tuple(range(-2, 13)),
                 hs_heights: Sequence[float] = (2.0, 1.0, 0.5),
                 hs_alphas_deg: Sequence[float] = (-2.0, 0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0),
                 ) -> VLMFigureData:
-    """Compute what :mod:`groundeffect.report.figures_vlm` draws."""
+    """Compute what :mod:`groundeffect.report.figures_vlm` draws; ``paper``: Table A1 for the
+    comparison."""
     g = _check_reference(aircraft)
     if result.free_air.control is not None:
         g = with_deflection(g, result.free_air.control, result.free_air.deflection)
@@ -412,4 +406,4 @@ def figure_data(aircraft, result: VLMDerivatives, *,
     loading = {"free air (trimmed)": result.free_air.solution}
     for h in (result.heights[-1],):
         loading[f"z = {h.z:g} (trimmed)"] = h.trim.solution
-    return VLMFigureData(fig4=fig4, hs=hs, loading=loading, comparison=compare_with_paper(result))
+    return VLMFigureData(fig4=fig4, hs=hs, loading=loading, comparison=compare_with_paper(result, paper))
