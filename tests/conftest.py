@@ -13,6 +13,19 @@ matplotlib.use("Agg")
 os.environ.setdefault("MPLBACKEND", "Agg")
 
 
+@pytest.fixture(scope="session", autouse=True)
+def _derivative_cache(tmp_path_factory):
+    """Computed derivative tables are cached in a folder of this session, not the user's."""
+    folder = tmp_path_factory.mktemp("groundeffect-cache")
+    old = os.environ.get("GROUNDEFFECT_CACHE_DIR")
+    os.environ["GROUNDEFFECT_CACHE_DIR"] = str(folder)
+    yield folder
+    if old is None:
+        os.environ.pop("GROUNDEFFECT_CACHE_DIR", None)
+    else:
+        os.environ["GROUNDEFFECT_CACHE_DIR"] = old
+
+
 @pytest.fixture(scope="session")
 def paper_aircraft():
     """The embedded default: the paper's aircraft (Table A1/A2)."""

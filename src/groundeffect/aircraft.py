@@ -153,13 +153,16 @@ class AircraftParameters:
 @dataclass(frozen=True)
 class Aircraft:
     """Everything known about one aircraft: parameters, a derivative table (if the file gives
-    one), geometry for the vortex lattice (if the file gives one) and where it came from."""
+    one), geometry for the vortex lattice (if the file gives one), where it came from and its
+    cruise height ``cruise_z`` = H/c_bar (``[aircraft] cruise_z``; None if not given: the
+    default height of the aircraft commands)."""
 
     parameters: AircraftParameters
     derivatives: DerivativeTable | None
     geometry: AircraftGeometry | None = None
     source: Path | None = None
     raw: dict = field(default_factory=dict, repr=False, compare=False)
+    cruise_z: float | None = None
 
     @property
     def name(self) -> str:

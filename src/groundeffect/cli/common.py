@@ -10,6 +10,7 @@ import typer
 
 from groundeffect.aircraft import Aircraft
 from groundeffect.config import load_aircraft
+from groundeffect.errors import InputError
 from groundeffect.serialize import to_jsonable
 
 ConfigOption = Annotated[
@@ -39,3 +40,58 @@ def resolve_config(positional: Optional[Path], option: Optional[Path]) -> Option
         raise InputError(f"two configuration files given ({positional} and --config {option}); "
                          "give one")
     return positional if positional is not None else option
+
+
+# --------------------------------------------------------------------------- aircraft commands
+SourceOption = Annotated[Optional[str], typer.Option(
+    "--source", help="Derivatives from: 'paper' (the configuration's [derivatives] table) or "
+                     "'vlm' (computed from its geometry at the heights asked for, cached); "
+                     "default: the file's table if it has one, else the vortex lattice.")]
+NoCacheOption = Annotated[bool, typer.Option(
+    "--no-cache", help="Recompute the derivatives instead of reading the on-disk cache "
+                       "($GROUNDEFFECT_CACHE_DIR, else ~/.cache/groundeffect).")]
+ExtrapolateOption = Annotated[bool, typer.Option(
+    "--extrapolate", help="Allow heights outside the configuration's [derivatives] table "
+                          "(marked 'extrapolated' in the output).")]
+
+
+def warn(message: str) -> None:
+    """One warning line on stderr, ``groundeffect: warning: ...``."""
+    import sys
+
+    sys.stderr.write("groundeffect: warning: " + " ".join(str(message).split()) + "\n")
+    sys.stderr.flush()
+
+
+def command_height(aircraft, height: Optional[float], flag: str = "--height") -> float:
+    """``height`` if given, else the configuration's ``cruise_z``, else an InputError."""
+    from groundeffect.validation import require_finite
+
+    if height is None:
+        if aircraft.cruise_z is None:
+            raise InputError(f"give {flag} Z (z = H/c_bar), or add cruise_z = Z to the "
+                             "configuration's [aircraft] table")
+        return float(aircraft.cruise_z)
+    require_finite(flag, height, fix="give a height z = H/c_bar > 0")
+    if height <= 0:
+        raise InputError(f"{flag} {height:g}: a height z = H/c_bar must be > 0")
+    return float(height)
+
+
+def craft_derivatives_for(aircraft, heights, *, source: Optional[str], no_cache: bool,
+                          extrapolate: bool, warnings: bool = True):
+    """The :class:`~groundeffect.craft.sets.CraftDerivatives` a command needs, with the
+    designer's warnings and any extrapolation on stderr."""
+    from groundeffect.craft.sets import craft_derivatives
+    from groundeffect.craft.checks import designer_warnings
+
+    craft = craft_derivatives(aircraft, heights=heights, source=source,
+                              use_cache=not no_cache, extrapolate=extrapolate)
+    if craft.extrapolated:
+        warn(f"extrapolated outside the derivative table [{craft.file_table.z_min:g}, "
+             f"{craft.file_table.z_max:g}] at z = "
+             f"{', '.join(f'{z:g}' for z in craft.extrapolated)} (--extrapolate)")
+    if warnings:
+        for line in designer_warnings(aircraft, craft):
+            warn(line)
+    return craft

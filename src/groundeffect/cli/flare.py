@@ -9,7 +9,8 @@ from typing import Annotated, Optional
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config
+from groundeffect.cli.common import (ConfigOption, JsonOption, NoCacheOption,
+                                     craft_derivatives_for, emit_json, load_config)
 from groundeffect.errors import InputError
 
 
@@ -62,12 +63,14 @@ def flare_command(
     source: Annotated[Optional[str], typer.Option(
         "--source", help="Derivative table: 'paper' (the configuration's table) or 'vlm'; "
                          "default: the file's table if it has one.", show_default=False)] = None,
+    no_cache: NoCacheOption = False,
     out: Annotated[Optional[Path], typer.Option(
         "--out", help="Folder for flare_history.csv and flare.png/.svg (created if missing).",
         show_default=False)] = None,
     json: JsonOption = False,
 ) -> None:
     """Simulate the flare with the two-term controller (Eqs. 10-11, A1-A4) to touchdown."""
+    from groundeffect.craft.sets import default_source, sweep_heights
     from groundeffect.derivatives.sources import derivative_table
     from groundeffect.dynamics.coefficients import build_coefficient_model
     from groundeffect.flare.law import FlareLaw
@@ -85,7 +88,12 @@ def flare_command(
         _check("--entry-height", entry_height, low=0.0, strict=True, unit=" m", example="17")
 
     aircraft = load_config(config)
-    table, _ = derivative_table(aircraft, source=source)
+    if (source or default_source(aircraft)) == "paper":
+        table, _ = derivative_table(aircraft, source=source)
+    else:  # computed at the sweep heights down to the cruise height (or 0.5), cached
+        z_low = aircraft.cruise_z if aircraft.cruise_z is not None else 0.5
+        table = craft_derivatives_for(aircraft, sweep_heights(10.0, z_low), source=source,
+                                      no_cache=no_cache, extrapolate=False).table
     model = build_coefficient_model(table, ground_effect=not no_ground_effect)
     inputs = FlareInputs(parameters=aircraft.parameters, model=model,
                          law=FlareLaw(V_R=gain, T_v=Tv), glide_angle=math.radians(glide_deg),

@@ -11,8 +11,9 @@ import numpy as np
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config
-from groundeffect.derivatives import height_stability
+from groundeffect.cli.common import (ConfigOption, ExtrapolateOption, JsonOption,
+                                     NoCacheOption, SourceOption, command_height,
+                                     craft_derivatives_for, emit_json, load_config)
 from groundeffect.derivatives.table import DerivativeTable
 from groundeffect.dynamics.linear import (POLYNOMIAL_VARIANTS, characteristic_polynomial,
                                           polynomial_roots)
@@ -31,57 +32,63 @@ def hs_command(
     Cm_alpha: Annotated[Optional[float], typer.Option("--Cm-alpha", help="dC_m/dalpha [1/rad].")] = None,
     Cm_z: Annotated[Optional[float], typer.Option("--Cm-z", help="dC_m/dz.")] = None,
     height: Annotated[Optional[float], typer.Option(
-        "--height", help="Take the derivatives from the configuration's table at z = H/c_bar "
-                         "(explicit derivative options override single values).")] = None,
+        "--height", help="Take the derivatives of the configuration at z = H/c_bar (default: "
+                         "its cruise_z; explicit derivative options override single "
+                         "values).")] = None,
+    source: SourceOption = None,
+    no_cache: NoCacheOption = False,
+    extrapolate: ExtrapolateOption = False,
     config: ConfigOption = None,
     json: JsonOption = False,
 ) -> None:
     """Static height stability HS = C_Lz - (C_mz/C_malpha) C_Lalpha (paper Eq. 4); HS < 0 is stable."""
+    from groundeffect.derivatives import height_stability
+
     given = {"CL_alpha": CL_alpha, "CL_z": CL_z, "Cm_alpha": Cm_alpha, "Cm_z": Cm_z}
-    if height is not None:
-        table = load_config(config).derivatives
-        if table is None:
-            raise InputError("the configuration has no derivative table; give --CL-alpha, "
-                             "--CL-z, --Cm-alpha and --Cm-z")
-        at = table.at(height)
+    missing = [k for k, v in given.items() if v is None]
+    extra: dict = {}
+    if missing and (height is not None or config is not None or source is not None):
+        aircraft = load_config(config)
+        z = command_height(aircraft, height)
+        craft = craft_derivatives_for(aircraft, [z], source=source, no_cache=no_cache,
+                                      extrapolate=extrapolate)
+        at = craft.at(z)
         values = {k: (v if v is not None else getattr(at, k)) for k, v in given.items()}
+        extra = {"z": z, "H_m": z * aircraft.parameters.c_bar, "source": craft.source,
+                 "extrapolated": bool(craft.extrapolated), "cache": craft.cache}
+    elif missing:
+        flags = ", ".join("--" + k.replace("_", "-") for k in missing)
+        raise InputError(f"missing {flags}; give all four derivatives or --height Z (or "
+                         "--config with a cruise_z) to use the configuration's derivatives")
     else:
-        missing = [k for k, v in given.items() if v is None]
-        if missing:
-            flags = ", ".join("--" + k.replace("_", "-") for k in missing)
-            raise InputError(f"missing {flags}; give all four derivatives or --height Z to use "
-                             "the configuration's table")
         values = given
+        extra = {"z": height}
     hs = height_stability(**values)
     verdict = "stable" if hs < 0 else ("neutral" if hs == 0 else "unstable")
     if json:
-        emit_json({**values, "z": height, "HS": hs, "stable": bool(hs < 0)})
+        emit_json({**values, **extra, "HS": hs, "stable": bool(hs < 0)})
     else:
-        typer.echo(f"HS = {hs:+.4f}  ({verdict} in height; HS < 0 is stable)")
+        where = ""
+        if extra.get("source"):
+            where = (f" at z = {extra['z']:g} (H = {extra['H_m']:.3g} m), source "
+                     f"{extra['source']}{', EXTRAPOLATED' if extra['extrapolated'] else ''}")
+        typer.echo(f"HS = {hs:+.4f}  ({verdict} in height; HS < 0 is stable){where}")
 
 
 # --------------------------------------------------------------------------- modes
-SourceOption = Annotated[Optional[str], typer.Option(
-    "--source", help="Derivative table: 'paper' (the configuration's [derivatives] table) or "
-                     "'vlm' (computed from its geometry); default: the file's table if it has "
-                     "one, else the vortex lattice.")]
-
-
-def _table(aircraft, source: Optional[str]) -> DerivativeTable:
-    from groundeffect.derivatives.sources import derivative_table
-
-    return derivative_table(aircraft, source=source)[0]
-
-
-def _derivative_set(config, height: float, CD0: Optional[float], source: Optional[str] = None):
+def _derivative_set(config, height: Optional[float], CD0: Optional[float],
+                    source: Optional[str] = None, *, no_cache: bool = False,
+                    extrapolate: bool = False):
+    """(aircraft, derivative set, craft derivatives) at ``height`` (default: cruise_z)."""
     aircraft = load_config(config)
-    table = _table(aircraft, source)
-    require_finite("--height", height, fix="give a height z = H/c_bar inside the table")
-    d = table.at(height)
+    z = command_height(aircraft, height)
+    craft = craft_derivatives_for(aircraft, [z], source=source, no_cache=no_cache,
+                                  extrapolate=extrapolate)
+    d = craft.at(z)
     if CD0 is not None:
         require_positive("--CD0", CD0, fix="give the trimmed drag coefficient, e.g. 0.17")
         d = d.replace(CD_0=float(CD0))
-    return aircraft, d
+    return aircraft, d, craft
 
 
 def _mode_line(m) -> str:
@@ -98,8 +105,9 @@ def _mode_line(m) -> str:
 
 @app.command("modes")
 def modes_command(
-    height: Annotated[float, typer.Option("--height", help="Height z = H/c_bar [-] (inside the "
-                                                           "derivative table).")],
+    height: Annotated[Optional[float], typer.Option(
+        "--height", help="Height z = H/c_bar [-]; default: the configuration's cruise_z.")]
+    = None,
     variant: Annotated[str, typer.Option(
         "--variant", help="Characteristic polynomial: 'equations' (Eqs. A1-A5, default) or "
                           "'paper-table' (Table B1 as printed).")] = "equations",
@@ -112,6 +120,8 @@ def modes_command(
     CD0: Annotated[Optional[float], typer.Option(
         "--CD0", help="Override the trimmed drag coefficient C_D0 of the configuration.")] = None,
     source: SourceOption = None,
+    no_cache: NoCacheOption = False,
+    extrapolate: ExtrapolateOption = False,
     config: ConfigOption = None,
     json: JsonOption = False,
 ) -> None:
@@ -119,10 +129,15 @@ def modes_command(
     if variant not in POLYNOMIAL_VARIANTS:
         raise InputError(f"--variant {variant!r} is unknown; use one of "
                          f"{', '.join(POLYNOMIAL_VARIANTS)}")
-    aircraft, d = _derivative_set(config, height, CD0, source)
+    aircraft, d, craft = _derivative_set(config, height, CD0, source, no_cache=no_cache,
+                                         extrapolate=extrapolate)
     p = aircraft.parameters
-    out: dict = {"z": d.z, "CD_0": d.CD_0, "CL_0": d.CL_0, "HS": d.HS, "t_n_s": p.t_n,
-                 "mu": p.mu, "v_hat_0": 1.0 / math.sqrt(d.CL_0)}
+    out: dict = {"z": d.z, "H_m": d.z * p.c_bar, "CD_0": d.CD_0, "CL_0": d.CL_0, "HS": d.HS,
+                 "t_n_s": p.t_n, "mu": p.mu, "v_hat_0": 1.0 / math.sqrt(d.CL_0),
+                 "source": craft.source, "extrapolated": bool(craft.extrapolated)}
+    if math.isfinite(d.alpha_0):
+        out["alpha_0_rad"] = d.alpha_0
+        out["alpha_0_deg"] = math.degrees(d.alpha_0)
     if controller:
         if gain is None:
             raise InputError("--controller needs --gain V_R [rad/s^2/m], e.g. --gain 0.03")
@@ -151,7 +166,9 @@ def modes_command(
         return
     what = (f"closed loop, V_R = {out['V_R']:g} rad/s^2/m, T_v = {out['T_v']:g} s, "
             f"K_hat = {out['K_hat']:.4g}" if controller else f"open loop, variant {variant}")
-    typer.echo(f"z = {d.z:g}, C_D0 = {d.CD_0:g}, HS = {d.HS:+.4f}, t_n = {p.t_n:.4g} s ({what})")
+    typer.echo(f"z = {d.z:g} (H = {out['H_m']:.3g} m), source {craft.source}"
+               f"{' (EXTRAPOLATED)' if craft.extrapolated else ''}, C_D0 = {d.CD_0:.4g}, "
+               f"HS = {d.HS:+.4f}, t_n = {p.t_n:.4g} s ({what})")
     typer.echo("polynomial: " + ", ".join(f"{k} = {v:.6g}"
                                           for k, v in out["coefficients"].items()))
     for m in modes:
@@ -185,31 +202,41 @@ def _threshold_lines(locus, unit: str) -> list[str]:
 @rootlocus_app.command("height")
 def rootlocus_height_command(
     z_start: Annotated[float, typer.Option("--z-start", help="Upper height z.")] = 10.0,
-    z_end: Annotated[float, typer.Option("--z-end", help="Lower height z.")] = 0.5,
+    z_end: Annotated[Optional[float], typer.Option(
+        "--z-end", help="Lower height z; default: the configuration's cruise_z, else 0.5.")]
+    = None,
     points: Annotated[int, typer.Option("--points", help="Grid points (log-spaced).")] = 120,
     variant: Annotated[str, typer.Option("--variant", help="'equations' or 'paper-table'.")]
     = "equations",
     CD0: Annotated[Optional[float], typer.Option("--CD0", help="Override C_D0.")] = None,
     out: OutOption = None,
     source: SourceOption = None,
+    no_cache: NoCacheOption = False,
+    extrapolate: ExtrapolateOption = False,
     config: ConfigOption = None,
     json: JsonOption = False,
 ) -> None:
     """Open-loop roots as z goes from --z-start down to --z-end; P_unstable_below_z root-found."""
+    from groundeffect.craft.sets import sweep_heights
+
     aircraft = load_config(config)
-    table = _table(aircraft, source)
+    if z_end is None:
+        z_end = aircraft.cruise_z if aircraft.cruise_z is not None else 0.5
+    for name, v in (("--z-start", z_start), ("--z-end", z_end)):
+        require_finite(name, v)
+        if v <= 0:
+            raise InputError(f"{name} {v:g}: a height z = H/c_bar must be > 0")
+    craft = craft_derivatives_for(aircraft, sweep_heights(z_start, z_end), source=source,
+                                  no_cache=no_cache, extrapolate=extrapolate)
+    table = craft.table
     if CD0 is not None:
         require_positive("--CD0", CD0, fix="give the trimmed drag coefficient, e.g. 0.17")
         cols = dict(table.columns)
         cols["CD_0"] = np.full(table.z.size, float(CD0))
         table = DerivativeTable(z=table.z, columns=cols, method=table.method,
                                 source=table.source)
-    for name, v in (("--z-start", z_start), ("--z-end", z_end)):
-        require_finite(name, v)
-    table.at(z_start)
-    table.at(z_end)  # range checks with the table's message
     locus = root_locus_height(table, aircraft.parameters, z_start=z_start, z_end=z_end,
-                              n=points, variant=variant)
+                              n=points, variant=variant, extrapolate=bool(craft.extrapolated))
     z_P = P_unstable_below_z(locus)
     files = []
     out_dir = _out_dir(out)
@@ -220,10 +247,13 @@ def rootlocus_height_command(
     if json:
         emit_json({**locus.as_dict(), "P_unstable_below_z": z_P,
                    "CD_0": float(table.columns["CD_0"][0]), "variant": variant,
+                   "source": craft.source, "extrapolated": bool(craft.extrapolated),
+                   "table_z": [float(z) for z in table.z[::-1]],
                    "files": [str(f) for f in files]})
         return
     typer.echo(f"root locus vs height z = {z_start:g} -> {z_end:g} ({locus.parameter.size} "
-               f"points, variant {variant}, C_D0 = {float(table.columns['CD_0'][0]):g})")
+               f"points, variant {variant}, source {craft.source}"
+               f"{', EXTRAPOLATED' if craft.extrapolated else ''})")
     typer.echo(_P_line(locus, z_P))
     typer.echo("thresholds (for decreasing z):")
     for line in _threshold_lines(locus, ""):
@@ -246,18 +276,24 @@ def _P_line(locus, z_P) -> str:
 
 @rootlocus_app.command("gain")
 def rootlocus_gain_command(
-    height: Annotated[float, typer.Option("--height", help="Height z = H/c_bar [-].")],
+    height: Annotated[Optional[float], typer.Option(
+        "--height", help="Height z = H/c_bar [-]; default: the configuration's cruise_z.")]
+    = None,
     Tv: Annotated[float, typer.Option("--Tv", help="Controller time constant T_v [s].")] = 2.0,
     gain_max: Annotated[float, typer.Option("--gain-max", help="Largest V_R [rad/s^2/m].")]
     = 0.08,
     points: Annotated[int, typer.Option("--points", help="Grid points in V_R.")] = 161,
     out: OutOption = None,
     source: SourceOption = None,
+    no_cache: NoCacheOption = False,
+    extrapolate: ExtrapolateOption = False,
     config: ConfigOption = None,
     json: JsonOption = False,
 ) -> None:
     """Closed-loop roots as V_R goes from 0 to --gain-max at T_v; thresholds root-found."""
-    aircraft, d = _derivative_set(config, height, None, source)
+    aircraft, d, craft = _derivative_set(config, height, None, source, no_cache=no_cache,
+                                         extrapolate=extrapolate)
+    height = d.z
     FlareController(V_R=gain_max, T_v=Tv)  # checks sign and finiteness with a clear message
     locus = root_locus_gain(d, aircraft.parameters, T_v=Tv, V_R_max=gain_max, n=points)
     files = []
@@ -268,7 +304,9 @@ def rootlocus_gain_command(
         files = save_png_svg(plot_root_locus_gain(locus), out_dir,
                              f"root_locus_gain_z{height:g}")
     if json:
-        emit_json({**locus.as_dict(), "z": d.z, "T_v": Tv, "files": [str(f) for f in files]})
+        emit_json({**locus.as_dict(), "z": d.z, "H_m": d.z * aircraft.parameters.c_bar,
+                   "T_v": Tv, "T_v_s": Tv, "source": craft.source,
+                   "extrapolated": bool(craft.extrapolated), "files": [str(f) for f in files]})
         return
     typer.echo(f"root locus vs gain at z = {d.z:g}, T_v = {Tv:g} s, V_R = 0 -> {gain_max:g} "
                "rad/s^2/m")

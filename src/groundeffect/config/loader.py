@@ -10,6 +10,7 @@ File format (all tables but ``[aircraft]`` optional; units in the key names)::
     tail_volume = 1.0
     c_bar_over_i_y = 1.0           # l_y
     static_margin = 0.3            # h_n - h out of ground effect, fraction of c_bar
+    cruise_z = 0.26                # optional: cruise height H/c_bar, the commands' default
 
     [trim]
     CL_0 = 1.8                     # trimmed lift coefficient
@@ -107,7 +108,7 @@ def _parse_parameters(path, data: dict) -> AircraftParameters:
     ac = _table(path, data, "aircraft", required=True)
     trim = _table(path, data, "trim", required=True)
     atm = _table(path, data, "atmosphere", required=False)
-    _reject_unknown(path, "aircraft", ac, _AIRCRAFT_KEYS)
+    _reject_unknown(path, "aircraft", ac, set(_AIRCRAFT_KEYS) | {"cruise_z"})
     _reject_unknown(path, "trim", trim, {"CL_0", "CD_0"})
     _reject_unknown(path, "atmosphere", atm, {"density_kg_m3", "g_m_s2"})
     kwargs: dict[str, Any] = {}
@@ -191,10 +192,14 @@ def _parse_geometry(path, data: dict):
 def parse_aircraft(data: dict, *, path: Path | str = "<config>") -> Aircraft:
     """Build an :class:`Aircraft` from an already-parsed TOML mapping."""
     params = _parse_parameters(path, data)
+    cruise = data["aircraft"].get("cruise_z")
+    cruise_z = None if cruise is None else _number(path, "aircraft.cruise_z", cruise,
+                                                   positive=True)
     table = _parse_derivatives(path, data, params)
     geometry = _parse_geometry(path, data)
     return Aircraft(parameters=params, derivatives=table, geometry=geometry,
-                    source=Path(path) if not str(path).startswith("<") else None, raw=data)
+                    source=Path(path) if not str(path).startswith("<") else None, raw=data,
+                    cruise_z=cruise_z)
 
 
 def load_aircraft(path: str | Path | None = None) -> Aircraft:

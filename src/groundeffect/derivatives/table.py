@@ -216,7 +216,8 @@ class DerivativeTable:
                 bad = lo if lo < self.z_min - tol else hi
                 raise InputError(f"height z = {bad:g} is outside the derivative table "
                                  f"[{self.z_min:g}, {self.z_max:g}]; choose a height inside it, "
-                                 "add heights to the table, or allow extrapolation")
+                                 "compute the derivatives there (--source vlm), or pass "
+                                 "--extrapolate")
         return zz
 
     def value(self, name: str, z, *, extrapolate: bool = False):

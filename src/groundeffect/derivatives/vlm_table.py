@@ -229,11 +229,13 @@ def _check_height(zk) -> float:
 
 
 def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: float | None,
-                              steps: Steps, control: str | None, alphadot: str):
+                              steps: Steps, control: str | None, alphadot: str,
+                              guess: TrimPoint | None = None):
     """Trim in free air, fix the profile drag, then trim and differentiate at each height from
     the highest down (each trim starts from the one above); a trim that leaves less ground
     clearance than :mod:`groundeffect.derivatives.clearance` asks is refused. Returns (free, profile_CD, results)
-    with results in descending z."""
+    with results in descending z. ``guess``: a trim point near the highest height (e.g. a
+    cached one just above it) to start from instead of the free-air trim."""
     g = _check_reference(aircraft)
     zs = [_check_height(zk) for zk in zs]
     CL_0 = aircraft.parameters.CL_0
@@ -242,12 +244,12 @@ def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: floa
         profile_CD = _profile_drag(aircraft, free)
     results = []
     for zk in sorted(zs, reverse=True):
-        guess = results[-1].trim if results else free
+        start = results[-1].trim if results else (guess if guess is not None else free)
         try:
             trim = solve_trim(g, CL_target=CL_0, height=zk * g.c_ref, control=control,
-                              alpha_guess=guess.alpha,
-                              deflection_guess=0.0 if math.isnan(guess.deflection)
-                              else guess.deflection, jacobian_guess=guess.jacobian)
+                              alpha_guess=start.alpha,
+                              deflection_guess=0.0 if math.isnan(start.deflection)
+                              else start.deflection, jacobian_guess=start.jacobian)
         except GeometryError as exc:
             above = results[-1].clearance if results else None
             hint = (f"; the lowest valid height is about z = {above.lowest_valid_z:.3g} (from "

@@ -1,0 +1,92 @@
+"""Warnings a designer needs (issue 12, Build 3), as one-line strings; the CLI prints them on
+stderr (``groundeffect: warning: ...``) and the report lists them.
+
+- a stated ``[aircraft]`` value that the geometry contradicts: aspect ratio b^2/S (relative
+  difference above :data:`RELATIVE_TOLERANCE`), tail volume S_t l_t/(S c_bar) with l_t between
+  the wing's and the tail's mean quarter-chord points (same tolerance), static margin
+  h_n - h_cg in free air from the vortex lattice (difference above :data:`MARGIN_TOLERANCE`);
+- a trimmed wing-section angle (body alpha + wing incidence + root twist) beyond the section's
+  linear range, from its 2D panel solution: the angle where the pressure difference between
+  the suction peak and the trailing edge reaches
+  :data:`groundeffect.aero2d.linear_range.LINEAR_RANGE_DELTA_CP`;
+- a lowest-point ground clearance below :data:`~groundeffect.derivatives.clearance.
+  CLEARANCE_WARNING_FACTOR` times the margin of :mod:`groundeffect.derivatives.clearance`.
+"""
+
+from __future__ import annotations
+
+import math
+
+#: Relative difference between a stated and a geometric value that is worth a warning.
+RELATIVE_TOLERANCE = 0.05
+
+#: Difference in static margin (fraction of c_bar) worth a warning.
+MARGIN_TOLERANCE = 0.02
+
+
+def geometric_tail_volume(geometry) -> float | None:
+    """S_t l_t / (S_ref c_ref) summed over the tails, l_t from the wing's to each tail's mean
+    quarter-chord point [-]; None without a tail."""
+    from groundeffect.derivatives.vlm_table import quarter_chord_x
+
+    if not geometry.tails:
+        return None
+    x_w = quarter_chord_x(geometry.wing)
+    return float(sum(t.area() * (quarter_chord_x(t) - x_w) for t in geometry.tails)
+                 / (geometry.S_ref * geometry.c_ref))
+
+
+def designer_warnings(aircraft, craft=None) -> list[str]:
+    """The warnings of the module docstring for ``aircraft`` and its
+    :class:`~groundeffect.craft.sets.CraftDerivatives` ``craft`` (computed sources carry
+    the trim and clearance records; a file table only allows the geometric checks)."""
+    from groundeffect.derivatives.clearance import CLEARANCE_WARNING_FACTOR
+
+    out: list[str] = []
+    p, g = aircraft.parameters, aircraft.geometry
+    if g is None:
+        return out
+    A = g.b_ref ** 2 / g.S_ref
+    if abs(p.aspect_ratio - A) > RELATIVE_TOLERANCE * A:
+        out.append(f"[aircraft] aspect_ratio = {p.aspect_ratio:g} but the geometry gives "
+                   f"b^2/S = {A:.4g}; the geometry is used for the aerodynamics, fix the stated "
+                   "value")
+    V = geometric_tail_volume(g)
+    if V is not None and abs(p.tail_volume - V) > RELATIVE_TOLERANCE * V:
+        out.append(f"[aircraft] tail_volume = {p.tail_volume:g} but the geometry gives "
+                   f"S_t l_t/(S c_bar) = {V:.3f}; fix the stated value")
+    if craft is None or not any(craft.records):
+        return out
+    from groundeffect.craft.sets import free_air_record
+
+    free = free_air_record(craft)
+    if free is not None:
+        sm = free["h_n"] - craft.records[0]["h_cg"]
+        if abs(p.static_margin - sm) > MARGIN_TOLERANCE:
+            out.append(f"[aircraft] static_margin = {p.static_margin:g} but the vortex lattice "
+                       f"gives h_n - h_cg = {sm:.3f} in free air (trimmed at C_L0 = "
+                       f"{p.CL_0:g}); the lattice's value is used, fix the stated value")
+    near = [(s.z, r["clearance"]) for s, r in zip(craft.sets, craft.records)
+            if r.get("clearance")
+            and r["clearance"]["clearance_m"] < CLEARANCE_WARNING_FACTOR * r["clearance"]["margin_m"]]
+    for z, c in near:
+        out.append(f"ground clearance at z = {z:g}: the lowest point of {c['surface']!r} is "
+                   f"{c['clearance_m']:.3f} m above the ground at the trim attitude "
+                   f"(alpha = {c['alpha_deg']:.2f} deg), within {CLEARANCE_WARNING_FACTOR:g}x "
+                   f"the {c['margin_m']:.3f} m margin; the lowest valid height is about z = "
+                   f"{c['lowest_valid_z']:.3g}")
+    airfoil = free.get("wing_airfoil") if free else None
+    a_lin = free.get("section_alpha_linear_rad") if free else None
+    if a_lin is not None:
+        root = g.wing.sections[0]
+        offset = g.wing.incidence + root.twist
+        worst = max(((s.alpha_0 + offset, s.z) for s in craft.sets if math.isfinite(s.alpha_0)),
+                    default=None)
+        if worst is not None and worst[0] > a_lin:
+            out.append(f"trim at z = {worst[1]:g} puts the wing root section at "
+                       f"{math.degrees(worst[0]):.1f} deg, beyond the linear range of "
+                       f"{airfoil} (about {math.degrees(a_lin):.1f} deg, 2D panel method, "
+                       f"suction-peak rule): stall risk, the linear derivatives do not hold; "
+                       "fly faster (a lower [trim] CL_0), or add wing area or flap"
+                       )
+    return out

@@ -1,0 +1,127 @@
+"""On-disk cache of computed derivative tables, one file per configuration and source.
+
+Key: SHA-256 of what the numbers depend on: the aircraft's parameters and geometry as parsed
+(mesh density, airfoil mean lines, controls: the configuration's content, not its path), the
+source (``"vlm"``, ...), the package version and :data:`CACHE_FORMAT`. A file holds one record
+per height z (the derivative set and its trim and clearance quantities); a command needing other
+heights computes only those and adds them. A file whose stored key, format, version or digest
+(SHA-256 of its records) does not match (edited, truncated, another version) is ignored and
+recomputed, never trusted.
+
+Location: ``$GROUNDEFFECT_CACHE_DIR``, else ``$XDG_CACHE_HOME/groundeffect``, else
+``~/.cache/groundeffect``. Writes are atomic (:func:`groundeffect.files.write_text`); a folder
+that cannot be written leaves the cache off (the command still answers).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+#: Bumped when the record layout or the computation behind it changes.
+CACHE_FORMAT = 1
+
+#: Environment variable that overrides the cache folder.
+CACHE_ENV = "GROUNDEFFECT_CACHE_DIR"
+
+
+def cache_dir() -> Path:
+    """The cache folder (not created here)."""
+    env = os.environ.get(CACHE_ENV)
+    if env:
+        return Path(env)
+    xdg = os.environ.get("XDG_CACHE_HOME")
+    base = Path(xdg) if xdg else Path.home() / ".cache"
+    return base / "groundeffect"
+
+
+def _version() -> str:
+    from groundeffect import __version__
+
+    return __version__
+
+
+def cache_key(aircraft, source: str) -> str:
+    """Hex SHA-256 of the aircraft's parsed content, the source, the package version and the
+    cache format (heights are per record inside the file)."""
+    with np.printoptions(threshold=10 ** 9, precision=17, floatmode="unique"):
+        material = "\n".join([f"format={CACHE_FORMAT}", f"version={_version()}",
+                              f"source={source}", repr(aircraft.parameters),
+                              repr(aircraft.geometry)])
+    return hashlib.sha256(material.encode("utf-8")).hexdigest()
+
+
+def _z_key(z: float) -> str:
+    return repr(float(z))
+
+
+def load_records(key: str, *, folder: Path | None = None) -> dict[float, dict[str, Any]]:
+    """Records by height of the cache file of ``key``; {} if absent or not trustworthy."""
+    path = (folder or cache_dir()) / f"{key}.json"
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError, UnicodeDecodeError):
+        return {}
+    if not isinstance(data, dict) or data.get("key") != key or \
+            data.get("format") != CACHE_FORMAT or data.get("version") != _version():
+        return {}
+    out: dict[float, dict[str, Any]] = {}
+    records = data.get("records")
+    if not isinstance(records, dict) or data.get("digest") != _digest(records):
+        return {}
+    for zk, rec in records.items():
+        try:
+            z = float(zk)
+        except ValueError:
+            return {}
+        if not (isinstance(rec, dict) and rec.get("z") == z and _finite_numbers(rec)):
+            return {}
+        out[z] = rec
+    return out
+
+
+def _digest(records: dict) -> str:
+    """SHA-256 of the records as canonical JSON: an edited or truncated file fails it."""
+    text = json.dumps(records, sort_keys=True, allow_nan=False, separators=(",", ":"))
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def _finite_numbers(rec: dict) -> bool:
+    def ok(v):
+        if isinstance(v, bool) or v is None or isinstance(v, str):
+            return True
+        if isinstance(v, (int, float)):
+            return math.isfinite(v)
+        if isinstance(v, list):
+            return all(ok(x) for x in v)
+        if isinstance(v, dict):
+            return all(ok(x) for x in v.values())
+        return False
+
+    return all(ok(v) for v in rec.values())
+
+
+def store_records(key: str, records: dict[float, dict[str, Any]], *,
+                  folder: Path | None = None) -> Path | None:
+    """Write the cache file of ``key`` atomically (merged with what is there); None if the
+    folder cannot be written."""
+    from groundeffect.errors import InputError
+    from groundeffect.files import write_text
+
+    folder = folder or cache_dir()
+    merged = load_records(key, folder=folder)
+    merged.update(records)
+    records_out = {_z_key(z): rec for z, rec in sorted(merged.items())}
+    data = {"key": key, "format": CACHE_FORMAT, "version": _version(),
+            "digest": _digest(records_out), "records": records_out}
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        return write_text(folder / f"{key}.json", json.dumps(data, allow_nan=False))
+    except (OSError, InputError, ValueError):
+        return None
