@@ -56,6 +56,7 @@ from groundeffect.cli import vlm as _vlm  # noqa: E402,F401
 from groundeffect.cli import flare as _flare  # noqa: E402,F401
 from groundeffect.cli import airfoil as _airfoil  # noqa: E402,F401
 from groundeffect.cli import config as _config  # noqa: E402,F401
+from groundeffect.cli import criteria as _criteria  # noqa: E402,F401
 
 
 def _fail(message: str, code: int) -> None:

@@ -95,3 +95,31 @@ def craft_derivatives_for(aircraft, heights, *, source: Optional[str], no_cache:
         for line in designer_warnings(aircraft, craft):
             warn(line)
     return craft
+
+
+def console():
+    """A rich Console for tables: the terminal's width on a TTY; when piped, wide enough that
+    no cell is cut ("6.769e..." was printed through a pipe)."""
+    import sys
+
+    from rich.console import Console
+
+    return Console() if sys.stdout.isatty() else Console(width=1000, soft_wrap=False)
+
+
+def parse_heights(text: str) -> list[float]:
+    """Parse ``"10,5,2,1,0.5"`` into floats, with a clear error."""
+    import math
+
+    try:
+        values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise InputError(f"--heights {text!r} is not a comma-separated list of numbers; write "
+                         "e.g. --heights 10,5,2,1,0.5") from None
+    if not values:
+        raise InputError("--heights is empty; write e.g. --heights 10,5,2,1,0.5")
+    for v in values:
+        if not math.isfinite(v) or v <= 0:
+            raise InputError(f"--heights contains {v:g}; heights z = H/c_bar must be finite "
+                             "and > 0")
+    return values

@@ -9,26 +9,11 @@ import numpy as np
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config, resolve_config
+from groundeffect.cli.common import (ConfigOption, JsonOption, console, emit_json, load_config,
+                                     parse_heights, resolve_config)
 from groundeffect.derivatives.sources import derivative_table
 from groundeffect.derivatives.table import DERIVATIVE_NAMES
 from groundeffect.errors import InputError
-
-
-def parse_heights(text: str) -> list[float]:
-    """Parse ``"10,5,2,1,0.5"`` into floats, with a clear error."""
-    try:
-        values = [float(v) for v in text.split(",") if v.strip()]
-    except ValueError:
-        raise InputError(f"--heights {text!r} is not a comma-separated list of numbers; write "
-                         "e.g. --heights 10,5,2,1,0.5") from None
-    if not values:
-        raise InputError("--heights is empty; write e.g. --heights 10,5,2,1,0.5")
-    for v in values:
-        if not np.isfinite(v) or v <= 0:
-            raise InputError(f"--heights contains {v:g}; heights z = H/c_bar must be finite "
-                             "and > 0")
-    return values
 
 
 @app.command("derivatives")
@@ -72,21 +57,25 @@ def derivatives_command(
     source_name = table.source if table is not None else "vortex lattice (one height)"
     method = table.method if table is not None else None
     if json:
-        out = {**data, "source": source_name, "interpolation": method}
+        out = {**data, "source": source_name, "interpolation": method,
+               "alpha_0_rad": data["alpha_0"],
+               "alpha_0_deg": [None if v is None else float(np.degrees(v))
+                               for v in data["alpha_0"]]}
         if plot is not None:
             out["files"] = files
         emit_json(out)
         return
-    from rich.console import Console
     from rich.table import Table
 
     t = Table(title=f"Derivatives ({source_name or 'table'})")
     t.add_column("derivative")
     for zk in data["z"]:
         t.add_column(f"z = {zk:g}", justify="right")
-    for name in DERIVATIVE_NAMES + ("HS",):
+    for name in DERIVATIVE_NAMES + ("HS", "CL_0", "CD_0"):
         t.add_row(name, *(f"{v:.4g}" for v in data[name]))
-    Console().print(t)
+    t.add_row("alpha_0 \\[deg]", *("-" if v is None else f"{np.degrees(v):.3f}"
+                                 for v in data["alpha_0"]))
+    console().print(t)
     for f in files:
         typer.echo(f"wrote {f}")
 

@@ -10,7 +10,7 @@ from typing import Annotated, Optional
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, resolve_config
+from groundeffect.cli.common import ConfigOption, JsonOption, console, emit_json, resolve_config
 
 
 class _RichProgress:
@@ -115,4 +115,4 @@ def report_command(
                    "tables": [t.name for t in result.tables]})
         return
     if not quiet:
-        _summary(Console(), result, folder)
+        _summary(console(), result, folder)
