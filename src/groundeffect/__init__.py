@@ -2,6 +2,14 @@
 
 Conventions (see :mod:`groundeffect.conventions`): SI units at every boundary, radians inside,
 x aft, y right, z up with the ground at z = 0, nose-up positive.
+
+The front door (docs/api.md), loaded on first use so that ``import groundeffect`` stays cheap::
+
+    import groundeffect as ge
+    boat = ge.load_aircraft("examples/wig_boat.toml")
+    ge.height_stability(boat)              # HS at its cruise_z, vortex lattice, cached
+    ge.modes(boat, 0.26)                   # alpha, P, aperiodic (eigenvalues per tau and per s)
+    ge.linear_model(boat).to_state_space(time_unit="s")
 """
 
 from importlib.metadata import PackageNotFoundError, version
@@ -19,7 +27,44 @@ from groundeffect.errors import (  # noqa: E402
     SolverError,
 )
 
+#: Public names loaded on first use: name -> module that defines it.
+_LAZY = {
+    **{name: "groundeffect.api" for name in (
+        "load_aircraft", "aircraft_from_dict", "camber_line", "derivatives", "derivative_table",
+        "linear_model", "modes", "height_stability", "root_locus_height", "root_locus_gain",
+        "criteria", "flare")},
+    "Aircraft": "groundeffect.aircraft",
+    "AircraftParameters": "groundeffect.aircraft",
+    "AircraftGeometry": "groundeffect.geometry.planform",
+    "LiftingSurface": "groundeffect.geometry.planform",
+    "WingSection": "groundeffect.geometry.planform",
+    "ControlSurface": "groundeffect.geometry.planform",
+    "CamberLine": "groundeffect.geometry.planform",
+    "DerivativeSet": "groundeffect.derivatives.table",
+    "DerivativeTable": "groundeffect.derivatives.table",
+    "P_unstable_below_z": "groundeffect.flare.root_locus",
+    "designer_warnings": "groundeffect.craft.checks",
+}
+
+
+def __getattr__(name: str):
+    """Load a public name of :data:`_LAZY` on first use (PEP 562)."""
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'groundeffect' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))
+
+
 __all__ = [
+    *sorted(_LAZY),
     "__version__",
     "GroundEffectError",
     "InputError",
