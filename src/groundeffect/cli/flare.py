@@ -125,7 +125,8 @@ def flare_command(
         emit_json({**_touchdown_json(td, pitch_deg=math.degrees(td.pitch)),
                    "ideal": _touchdown_json(ideal, pitch_deg=math.degrees(ideal.pitch)),
                    "status": result.status, "message": result.message,
-                   "gain": gain, "Tv": Tv, "ground_effect": not no_ground_effect,
+                   "gain": gain, "Tv": Tv, "V_R_rad_s2_per_m": gain, "T_v_s": Tv,
+                   "ground_effect": not no_ground_effect,
                    "glide_deg": glide_deg, "entry_height_m": inputs.H0,
                    "touchdown_height_m": touchdown_height, "throttle": inputs.throttle,
                    "files": files})

@@ -148,7 +148,8 @@ def modes_command(
         cl = build_closed_loop(d, p, ctl)
         coeffs = cl.characteristic_polynomial()
         modes = closed_loop_modes(d, p, ctl)
-        out.update({"closed_loop": True, "V_R": ctl.V_R, "T_v": ctl.T_v, "K_hat": cl.K_hat,
+        out.update({"closed_loop": True, "V_R": ctl.V_R, "T_v": ctl.T_v,
+                    "V_R_rad_s2_per_m": ctl.V_R, "T_v_s": ctl.T_v, "K_hat": cl.K_hat,
                     "tau_v": cl.tau_v,
                     "coefficients": dict(zip(("A_R", "B_R", "C_R", "D_R", "E_R"), coeffs))})
     else:
@@ -305,7 +306,8 @@ def rootlocus_gain_command(
                              f"root_locus_gain_z{height:g}")
     if json:
         emit_json({**locus.as_dict(), "z": d.z, "H_m": d.z * aircraft.parameters.c_bar,
-                   "T_v": Tv, "T_v_s": Tv, "source": craft.source,
+                   "T_v": Tv, "T_v_s": Tv, "V_R_max_rad_s2_per_m": gain_max,
+                   "source": craft.source,
                    "extrapolated": bool(craft.extrapolated), "files": [str(f) for f in files]})
         return
     typer.echo(f"root locus vs gain at z = {d.z:g}, T_v = {Tv:g} s, V_R = 0 -> {gain_max:g} "
