@@ -97,3 +97,18 @@ def test_criteria_cli(run_cli, tmp_path):
     assert sorted(Path(f).name for f in data["files"]) == ["criteria.png", "criteria.svg"]
     code, out, err = run_cli("criteria")
     assert code == 0 and "premise failed: C_Lz < 0" in out
+
+
+def test_craft_answers_at_own_heights(wig_boat):
+    from groundeffect.craft.answers import craft_answers
+    from groundeffect.dynamics.modes import identify_modes
+    from groundeffect.flare.root_locus import P_unstable_below_z, root_locus_height
+
+    a = craft_answers(wig_boat, [2.0, 0.5, 0.26], locus_points=40)
+    assert a.heights == (2.0, 0.5, 0.26) and len(a.rows()) == 3
+    craft = craft_derivatives(wig_boat, heights=sweep_heights(2.0, 0.26), source="vlm")
+    ref = root_locus_height(craft.table, wig_boat.parameters, z_start=2.0, z_end=0.26, n=40)
+    assert a.P_unstable_below_z == P_unstable_below_z(ref)
+    m = identify_modes(craft.at(0.26), wig_boat.parameters)
+    assert a.rows()[-1]["P_stable"] == m[1].stable
+    assert any("static_margin" in w for w in a.warnings)

@@ -1,0 +1,69 @@
+"""The answers a designer asks of their own craft, at its own heights (issue 12, Build 5): HS,
+margins, trim and the c.g. band (:mod:`.criteria`), the modes at each height, where the phugoid
+turns unstable on the way down, and the warnings (:mod:`.checks`). Data only; the report stage
+turns it into tables and figures."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+
+@dataclass(frozen=True)
+class CraftAnswers:
+    """``heights`` descending z; ``criteria`` and ``modes`` one entry per height (``modes``: a
+    tuple of :class:`~groundeffect.dynamics.modes.Mode`); ``locus`` the height root locus from
+    the highest to the lowest height; ``P_unstable_below_z`` root-found (None: not in range);
+    ``warnings`` one line each; ``craft`` the derivative sets used."""
+
+    heights: tuple[float, ...]
+    criteria: tuple
+    modes: tuple
+    locus: object
+    P_unstable_below_z: float | None
+    warnings: tuple[str, ...]
+    craft: object
+
+    def rows(self) -> list[dict]:
+        """One flat record per height: criteria and mode summaries (JSON- and CSV-ready)."""
+        out = []
+        for c, ms in zip(self.criteria, self.modes):
+            rec = dict(c.as_dict())
+            for m in ms:
+                rec[f"{m.name}_stable"] = m.stable
+                rec[f"{m.name}_max_real_per_s"] = m.max_real_per_s
+                rec[f"{m.name}_period_s"] = m.period_s if m.period_s == m.period_s else None
+            out.append(rec)
+        return out
+
+
+def craft_answers(aircraft, heights: Sequence[float], *, source: str | None = None,
+                  use_cache: bool = True, locus_points: int = 120) -> CraftAnswers:
+    """Compute :class:`CraftAnswers` at ``heights`` (z = H/c_bar; the locus runs through the
+    sweep nodes between the highest and the lowest)."""
+    from groundeffect.craft.checks import designer_warnings
+    from groundeffect.craft.criteria import height_criteria
+    from groundeffect.craft.sets import craft_derivatives, sweep_heights
+    from groundeffect.dynamics.modes import identify_modes
+    from groundeffect.flare.root_locus import P_unstable_below_z, root_locus_height
+
+    zs = sorted({float(z) for z in heights}, reverse=True)
+    z_top, z_low = zs[0], zs[-1]
+    sweep = sweep_heights(z_top, z_low, extra=zs) if z_top > z_low else zs
+    craft = craft_derivatives(aircraft, heights=sweep, source=source, use_cache=use_cache)
+    asked = type(craft)(source=craft.source, description=craft.description,
+                        sets=tuple(craft.at(z) for z in zs),
+                        records=tuple(craft.record(z) for z in zs),
+                        extrapolated=craft.extrapolated, cache=craft.cache,
+                        computed=craft.computed, file_table=craft.file_table)
+    criteria = height_criteria(aircraft, asked)
+    modes = tuple(identify_modes(d, aircraft.parameters) for d in asked.sets)
+    locus = None
+    z_P = None
+    if z_top > z_low:
+        locus = root_locus_height(craft.table, aircraft.parameters, z_start=z_top,
+                                  z_end=z_low, n=locus_points)
+        z_P = P_unstable_below_z(locus)
+    return CraftAnswers(heights=tuple(zs), criteria=criteria, modes=modes, locus=locus,
+                        P_unstable_below_z=z_P,
+                        warnings=tuple(designer_warnings(aircraft, craft)), craft=asked)
