@@ -61,6 +61,14 @@ class Clearance:
         point would sit at the margin with the attitude held (H moves every point alike)."""
         return self.z + (self.margin_m - self.clearance_m) / self.c_ref
 
+    def lowest_valid_z_between(self, other: "Clearance") -> float:
+        """The lowest valid height [-] interpolated linearly in clearance between this trim
+        and ``other`` (another height of the same craft: the attitude change included)."""
+        if other.z == self.z or other.clearance_m == self.clearance_m:
+            return self.lowest_valid_z
+        f = (self.margin_m - self.clearance_m) / (other.clearance_m - self.clearance_m)
+        return self.z + f * (other.z - self.z)
+
     def describe(self) -> str:
         return (f"at z = {self.z:.4g} (H = {self.height_m:.4g} m, trim alpha = "
                 f"{np.degrees(self.alpha):.2f} deg) the lowest point of {self.surface!r} is "
@@ -95,12 +103,15 @@ def trim_clearance(trim, c_ref: float, *, margin: float = CLEARANCE_MARGIN) -> C
                      c_ref=float(c_ref), margin_m=float(margin * c_ref))
 
 
-def check_clearance(clearance: Clearance) -> Clearance:
-    """``clearance`` if it meets the margin, else GeometryError naming it and the fix."""
+def check_clearance(clearance: Clearance, above: Clearance | None = None) -> Clearance:
+    """``clearance`` if it meets the margin, else GeometryError naming it and the fix (the
+    lowest valid height interpolated from ``above``, a trim higher up, when given)."""
     if not clearance.ok:
+        z_low = (clearance.lowest_valid_z if above is None
+                 else clearance.lowest_valid_z_between(above))
         raise GeometryError(
             f"height z = {clearance.z:.4g} is below the lowest valid height: "
             f"{clearance.describe()}, less than the margin {clearance.margin_m:.3f} m "
             f"({CLEARANCE_MARGIN:g} c_bar) the vortex lattice needs; the lowest valid height is "
-            f"about z = {clearance.lowest_valid_z:.3g}: give heights above it")
+            f"about z = {z_low:.3g}: give heights above it")
     return clearance

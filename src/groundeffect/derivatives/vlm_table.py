@@ -258,7 +258,8 @@ def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: floa
             raise GeometryError(f"height z = {zk:g} is below the lowest valid height: trimming "
                                 f"there puts the aircraft into the ground ({exc}){hint}"
                                 ) from None
-        clearance = check_clearance(trim_clearance(trim, g.c_ref))
+        clearance = check_clearance(trim_clearance(trim, g.c_ref),
+                                    results[-1].clearance if results else None)
         hd = derivatives_at(g, z=zk, CL_0=CL_0, profile_CD=profile_CD, control=control,
                             steps=steps, trim=trim, alphadot=alphadot)
         results.append(dataclasses.replace(hd, clearance=clearance))
