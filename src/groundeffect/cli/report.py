@@ -10,7 +10,8 @@ from typing import Annotated, Optional
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, console, emit_json, resolve_config
+from groundeffect.cli.common import (ConfigOption, JsonOption, NoCacheOption, SourceOption,
+                                     console, emit_json, resolve_config, warn)
 
 
 class _RichProgress:
@@ -73,8 +74,17 @@ def report_command(
     quiet: Annotated[bool, typer.Option("--quiet", help="No progress display, no summary.")]
         = False,
     heights: Annotated[Optional[str], typer.Option(
-        "--heights", help="Heights z = H/c_bar of the vortex-lattice derivative table, e.g. "
-                          "10,5,2,1 (default: Table A1's 10,5,2,1,0.5).")] = None,
+        "--heights", help="Heights z = H/c_bar: for your craft, where it is answered (default: "
+                          "10 down to its cruise_z); for the paper's aircraft, of the "
+                          "vortex-lattice derivative table (default: Table A1's 10,5,2,1,0.5)."
+                          )] = None,
+    claims: Annotated[str, typer.Option(
+        "--claims", help="'auto' (the paper's claims for the paper's aircraft only), 'paper' "
+                         "(also for your craft) or 'none'.")] = "auto",
+    flare: Annotated[bool, typer.Option(
+        "--flare", help="Your craft: also run the paper's stages up to its flare.")] = False,
+    source: SourceOption = None,
+    no_cache: NoCacheOption = False,
     config: ConfigOption = None,
     json: JsonOption = False,
 ) -> None:
@@ -87,22 +97,30 @@ def report_command(
     from groundeffect.report.html import write_report
 
     from groundeffect.cli.derivatives import parse_heights
-    from groundeffect.pipeline import ReportOptions
 
-    options = ReportOptions(vlm_heights=None if heights is None
-                            else tuple(parse_heights(heights)))
-    inputs = make_inputs(resolve_config(config_file, config), options)
+    from groundeffect.config import load_aircraft
+    from groundeffect.craft.stage import report_options, report_stages
+
+    path = resolve_config(config_file, config)
+    zs = None if heights is None else tuple(parse_heights(heights))
+    plan = {"claims": claims, "flare": flare, "source": source, "use_cache": not no_cache}
+    options = report_options(load_aircraft(path), paper=path is None, heights=zs, **plan)
+    inputs = make_inputs(path, options)
+    stages = report_stages(inputs, heights=zs, **plan)
     tty = sys.stdout.isatty() and sys.stderr.isatty()
     if tty and not quiet and not json:
         err = Console(stderr=True)
         with _RichProgress(err) as progress:
-            result = run_pipeline(inputs, progress=progress)
+            result = run_pipeline(inputs, stages=stages, progress=progress)
         with err.status(f"writing {len(result.figures)} figures and {len(result.tables)} "
                         f"tables into {out} ..."):
             folder = write_report(result, out)
     else:
-        result = run_pipeline(inputs)
+        result = run_pipeline(inputs, stages=stages)
         folder = write_report(result, out)
+    craft = result.outputs.get("craft")
+    for line in (craft.data.warnings if craft is not None else ()):
+        warn(line)
     if json:
         emit_json({"out": str(folder), "report_html": str(folder / "report.html"),
                    "version": result.version, "config": inputs.config_label,
@@ -111,6 +129,11 @@ def report_command(
                                "summary": r.summary} for r in result.records],
                    "claims": [{"key": c.key, "source": c.source, "holds": c.holds,
                                "paper": c.paper, "computed": c.computed} for c in result.claims],
+                   "craft": (None if craft is None else
+                             {"heights": list(craft.data.heights),
+                              "P_unstable_below_z": craft.data.P_unstable_below_z,
+                              "answers": craft.data.rows(),
+                              "warnings": list(craft.data.warnings)}),
                    "figures": [f.key for f in result.figures],
                    "tables": [t.name for t in result.tables]})
         return

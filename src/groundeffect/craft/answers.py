@@ -14,7 +14,8 @@ class CraftAnswers:
     """``heights`` descending z; ``criteria`` and ``modes`` one entry per height (``modes``: a
     tuple of :class:`~groundeffect.dynamics.modes.Mode`); ``locus`` the height root locus from
     the highest to the lowest height; ``P_unstable_below_z`` root-found (None: not in range);
-    ``warnings`` one line each; ``craft`` the derivative sets used."""
+    ``warnings`` one line each; ``craft`` the derivative sets used; ``headline`` the answers in a
+    few sentences (:func:`groundeffect.craft.stage.headline`, set by the report stage)."""
 
     heights: tuple[float, ...]
     criteria: tuple
@@ -23,6 +24,7 @@ class CraftAnswers:
     P_unstable_below_z: float | None
     warnings: tuple[str, ...]
     craft: object
+    headline: tuple[str, ...] = ()
 
     def rows(self) -> list[dict]:
         """One flat record per height: criteria and mode summaries (JSON- and CSV-ready)."""

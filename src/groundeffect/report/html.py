@@ -125,6 +125,22 @@ def _claims_html(claims) -> str:
             '<th class="t">note</th></tr></thead><tbody>' + "".join(rows) + "</tbody></table>")
 
 
+def _craft_html(result) -> str:
+    """The answers for a craft (the ``craft`` stage: :mod:`groundeffect.craft.stage`) first,
+    when that stage ran."""
+    out = result.outputs.get("craft") if hasattr(result, "outputs") else None
+    if out is None:
+        return ""
+    lines = "".join(f"<li>{_e(x)}</li>" for x in getattr(out.data, "headline", ()))
+    warns = "".join(f"<li>{_e(w)}</li>" for w in out.data.warnings) or "<li>none</li>"
+    return (f'<h2 id="craft-section">Answers for this craft</h2><ul>{lines}</ul>'
+            f"<h3>Warnings</h3><ul>{warns}</ul>"
+            "<p>Per height: table <code>craft_answers</code>; figures "
+            "<code>craft_criteria</code> and <code>craft_root_locus_height</code>. The paper's "
+            "claims are about its own aircraft: they run on this craft only with <code>--claims "
+            "paper</code> (its flare with <code>--flare</code>).</p>")
+
+
 def render_html(result, images: dict[str, bytes]) -> str:
     """The report page; ``images`` maps figure keys to PNG bytes (embedded as data URIs)."""
     inp = result.inputs
@@ -189,6 +205,7 @@ and JSON, every figure as PNG and SVG.</p>
 <nav><b>Contents:</b> <a href="#claims-section">claims</a> &middot; <a href="#stages-section">stages</a>
 &middot; <a href="#figures-section">figures</a>{fig_toc} &middot; <a href="#tables-section">tables</a>{table_toc}
 &middot; <a href="#inputs-section">inputs</a></nav>
+{_craft_html(result)}
 <h2 id="claims-section">The paper's claims, checked</h2>
 {own_note}
 {_claims_html(result.claims)}

@@ -1,0 +1,162 @@
+"""The report for your own craft (issue 12, Build 5): a pipeline stage with the answers for the
+configuration at its own heights, and the per-aircraft stage list.
+
+A configuration that is not the paper's aircraft gets the ``craft`` stage alone (HS, margins,
+trim, the c.g. band, the modes and the P-onset height vs height, the warnings); the paper's
+stages with their claims and flare run only for the paper's aircraft, or when asked
+(``claims="paper"`` or ``flare=True``; the flare stage needs the stages before it, so both run
+the whole default list after the craft stage). The paper's aircraft keeps the default list.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import partial
+from typing import Mapping, Sequence
+
+from groundeffect import pipeline
+from groundeffect.pipeline import FigureOutput, Stage, StageOutput
+
+#: Default heights of a craft without a cruise_z (the paper's Table A1 heights).
+DEFAULT_CRAFT_HEIGHTS: tuple[float, ...] = (10.0, 5.0, 2.0, 1.0, 0.5)
+
+#: What ``--claims`` accepts.
+CLAIMS_CHOICES = ("auto", "paper", "none")
+
+
+def craft_heights(aircraft, heights: Sequence[float] | None) -> tuple[float, ...]:
+    """``heights`` if given, else 10 down to the cruise_z through the sweep nodes, else
+    :data:`DEFAULT_CRAFT_HEIGHTS`."""
+    from groundeffect.craft.sets import sweep_heights
+
+    if heights:
+        return tuple(sorted({float(z) for z in heights}, reverse=True))
+    if aircraft.cruise_z is not None:
+        return tuple(sweep_heights(max(10.0, aircraft.cruise_z), aircraft.cruise_z))
+    return DEFAULT_CRAFT_HEIGHTS
+
+
+def headline(answers, aircraft) -> list[str]:
+    """The answers in a few sentences, cruise (lowest) height first."""
+    c = answers.criteria[-1]
+    modes = answers.modes[-1]
+    lines = [f"At z = {c.z:g} (H = {c.H_m:.3g} m): HS = {c.HS:+.4f}, "
+             f"{'stable' if c.hs_stable else 'unstable'} in height; static margin "
+             f"x_alpha = {c.x_alpha:.3f}, height centre x_z = {c.x_z:.3f} (c_bar aft of the "
+             f"c.g.), Irodov margin {c.irodov_margin:+.3f}."]
+    if math.isfinite(c.alpha_0):
+        elev = (f", elevator {math.degrees(c.elevator):.2f} deg"
+                if math.isfinite(c.elevator) else "")
+        lines.append(f"Trim there: alpha = {math.degrees(c.alpha_0):.2f} deg{elev}, C_L = "
+                     f"{c.CL:.3f}, C_D = {c.CD:.4f}, L/D = {c.L_over_D:.2f}.")
+    lines.append("Modes there: " + "; ".join(
+        f"{m.name} {'stable' if m.stable else 'UNSTABLE'}"
+        + (f" (period {m.period_s:.3g} s)" if m.oscillatory else "") for m in modes) + ".")
+    band = c.cg_band
+    lines.append(f"c.g. both statically stable and stable in height: h_cg < {band[1]:.3f} c_bar"
+                 if band is not None else
+                 "No c.g. position is both statically stable and stable in height there "
+                 "(HS's numerator does not depend on the c.g.).")
+    if c.failed_premise:
+        lines.append(f"Irodov's margin and HS disagree: premise failed: {c.failed_premise}.")
+    if answers.locus is not None:
+        top = answers.heights[0]
+        lines.append(f"P mode unstable below z = {answers.P_unstable_below_z:.4f}"
+                     if answers.P_unstable_below_z is not None else
+                     f"P mode: no change of stability between z = {top:g} and {c.z:g} "
+                     f"({'unstable' if not modes[1].stable else 'stable'} throughout).")
+    return lines
+
+
+def stage_craft(inputs, done: Mapping[str, StageOutput], *,
+                heights: Sequence[float] | None = None, source: str | None = None,
+                use_cache: bool = True) -> StageOutput:
+    """The answers for the configuration at ``heights`` (default :func:`craft_heights`) from
+    ``source`` (module docstring)."""
+    from groundeffect.craft.answers import craft_answers
+    from groundeffect.report.figures_criteria import plot_criteria
+    from groundeffect.report.tables import records_table
+
+    aircraft = inputs.aircraft
+    answers = craft_answers(aircraft, craft_heights(aircraft, heights), source=source,
+                            use_cache=use_cache)
+    lines = headline(answers, aircraft)
+    figures = [FigureOutput(
+        key="craft_criteria", paper_figure=None,
+        title=f"{aircraft.name}: trim and WIG criteria vs height",
+        figure=plot_criteria(answers.criteria,
+                             title=f"{aircraft.name}: trim and WIG criteria vs height "
+                                   f"(source {answers.craft.source})"),
+        shows="Trim alpha and elevator, C_L, C_D and L/D, the centres x_alpha and x_z with "
+              "Irodov's margin and HS, and the c.g. band, at this craft's heights.",
+        checks="none (answers for this craft)")]
+    if answers.locus is not None:
+        from groundeffect.report.figures_stability import plot_root_locus_height
+
+        figures.append(FigureOutput(
+            key="craft_root_locus_height", paper_figure=None,
+            title=f"{aircraft.name}: root loci vs height",
+            figure=plot_root_locus_height(answers.locus, title_suffix=f" - {aircraft.name}"),
+            shows="The open-loop roots from the highest to the lowest of this craft's heights.",
+            checks="none (answers for this craft)"))
+    tables = (
+        records_table(answers.rows(), name="craft_answers",
+                      title="Answers for this craft vs height",
+                      note="x from the c.g., + aft, fractions of c_bar; x_alpha = "
+                           "-C_malpha/C_Lalpha, x_z = -C_mz/C_Lz; HS < 0 is stable"),
+        records_table([{"warning": w} for w in answers.warnings] or [{"warning": "none"}],
+                      name="craft_warnings", title="Warnings for this craft"),
+    )
+    import dataclasses
+
+    answers = dataclasses.replace(answers, headline=tuple(lines))
+    return StageOutput(data=answers, summary=lines[0], figures=tuple(figures),
+                       tables=tables)
+
+
+def craft_stage(*, heights: Sequence[float] | None = None, source: str | None = None,
+                use_cache: bool = True) -> Stage:
+    """The ``craft`` stage with its heights, source and cache choice."""
+    return Stage("craft", "Answers for this craft at its own heights",
+                 partial(stage_craft, heights=heights, source=source, use_cache=use_cache))
+
+
+def report_stages(inputs, *, claims: str = "auto", flare: bool = False,
+                  heights: Sequence[float] | None = None, source: str | None = None,
+                  use_cache: bool = True) -> tuple[Stage, ...]:
+    """The stage list for ``inputs`` (module docstring)."""
+    from groundeffect.errors import InputError
+
+    if claims not in CLAIMS_CHOICES:
+        raise InputError(f"--claims {claims!r} is unknown; use one of "
+                         f"{', '.join(CLAIMS_CHOICES)}")
+    paper = getattr(inputs, "paper_aircraft", None)
+    if paper is None:
+        paper = inputs.config_label.startswith("embedded default")
+    stages = pipeline.STAGES  # read at call time (a test or a caller may replace it)
+    if paper and claims == "auto":
+        return stages
+    default = stages if claims == "paper" or flare else ()
+    return (craft_stage(heights=heights, source=source, use_cache=use_cache),) + tuple(default)
+
+
+def report_options(aircraft, *, paper: bool, heights: Sequence[float] | None,
+                   claims: str = "auto", flare: bool = False, source: str | None = None,
+                   use_cache: bool = True):
+    """The :class:`ReportOptions` of a report: the paper's aircraft keeps ``--heights`` as its
+    vortex-lattice table heights; another craft keeps them for its own answers (the paper's
+    stages, when asked for, use Table A1's heights) and, when the paper's stages run, widens the
+    Fig. 4 alpha sweep to cover the craft's trim at its heights."""
+    from groundeffect.pipeline import ReportOptions
+
+    if paper:
+        return ReportOptions(vlm_heights=None if heights is None else tuple(heights))
+    if not (claims == "paper" or flare) or aircraft.geometry is None:
+        return ReportOptions()
+    from groundeffect.craft.sets import craft_derivatives
+
+    craft = craft_derivatives(aircraft, heights=craft_heights(aircraft, heights),
+                              source=source, use_cache=use_cache)
+    trims = [math.degrees(s.alpha_0) for s in craft.sets if math.isfinite(s.alpha_0)]
+    top = max([12.0] + [math.ceil(a / 2.0) * 2.0 + 2.0 for a in trims])
+    return ReportOptions(vlm_alpha_deg=(-4.0, float(top), 2.0))
