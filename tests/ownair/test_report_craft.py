@@ -59,3 +59,10 @@ def test_alpha_sweep_covers_the_trim(wig_boat):
              craft_derivatives(wig_boat, heights=craft_heights(wig_boat, None)).sets]
     assert opts.vlm_alpha_deg[1] >= max(trims) + 2.0
     assert report_options(wig_boat, paper=False, heights=None).vlm_alpha_deg[1] == 12.0
+
+
+def test_the_paper_file_by_path_is_the_paper_aircraft():
+    from groundeffect.config import default_config_path
+
+    inputs = make_inputs(default_config_path())
+    assert inputs.paper_aircraft and report_stages(inputs) == STAGES

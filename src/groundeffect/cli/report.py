@@ -95,14 +95,15 @@ def report_command(
     from groundeffect.pipeline import make_inputs, run_pipeline
     from groundeffect.report.html import write_report
 
-    from groundeffect.config import load_aircraft
+    import dataclasses
+
     from groundeffect.craft.stage import report_options, report_stages
 
-    path = resolve_config(config_file, config)
     zs = None if heights is None else tuple(parse_heights(heights))
     plan = {"claims": claims, "flare": flare, "source": source, "use_cache": not no_cache}
-    options = report_options(load_aircraft(path), paper=path is None, heights=zs, **plan)
-    inputs = make_inputs(path, options)
+    inputs = make_inputs(resolve_config(config_file, config))
+    inputs = dataclasses.replace(inputs, options=report_options(
+        inputs.aircraft, paper=inputs.paper_aircraft, heights=zs, **plan))
     stages = report_stages(inputs, heights=zs, **plan)
     tty = sys.stdout.isatty() and sys.stderr.isatty()
     if tty and not quiet and not json:

@@ -130,9 +130,7 @@ def report_stages(inputs, *, claims: str = "auto", flare: bool = False,
     if claims not in CLAIMS_CHOICES:
         raise InputError(f"--claims {claims!r} is unknown; use one of "
                          f"{', '.join(CLAIMS_CHOICES)}")
-    paper = getattr(inputs, "paper_aircraft", None)
-    if paper is None:
-        paper = inputs.config_label.startswith("embedded default")
+    paper = inputs.paper_aircraft
     stages = pipeline.STAGES  # read at call time (a test or a caller may replace it)
     if paper and claims == "auto":
         return stages
