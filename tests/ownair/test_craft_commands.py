@@ -127,3 +127,9 @@ def test_rootlocus_height_to_cruise_from_the_geometry(run_cli):
     assert data["values"][0] == 10.0 and data["values"][-1] == 0.26
     assert data["table_z"] == [10.0, 5.0, 2.0, 1.0, 0.7, 0.5, 0.35, 0.26]
     assert data["source"] == "vlm" and data["extrapolated"] is False
+
+
+def test_a_change_of_the_code_is_a_new_key(wig_boat, monkeypatch):
+    key = C.cache_key(wig_boat, "vlm")
+    monkeypatch.setattr(C, "code_fingerprint", lambda: "another build")
+    assert C.cache_key(wig_boat, "vlm") != key

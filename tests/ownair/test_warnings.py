@@ -37,8 +37,12 @@ def test_wig_boat_warnings(wig_boat):
     lines = designer_warnings(wig_boat, craft)
     assert len(lines) == 2, lines
     sm = [ln for ln in lines if "static_margin = 0.1 " in ln]
-    assert sm and "h_n - h_cg = 0.168" in sm[0]
-    # the margin the warning names is the lattice's own: -C_malpha/C_Lalpha in free air
+    # the margin named is the lattice's free-air neutral point (another code path: its own
+    # trim) minus the file's h_cg = 0.30
+    from groundeffect.derivatives.vlm_table import neutral_point
+
+    h_n = neutral_point(wig_boat.geometry, CL_0=wig_boat.parameters.CL_0)
+    assert sm and f"h_n - h_cg = {h_n - 0.30:.3f}" in sm[0]
     clr = [ln for ln in lines if ln.startswith("ground clearance at z = 0.26")]
     assert clr and "0.097 m margin" in clr[0]
     # a wrong stated aspect ratio and tail volume are named with the geometry's values

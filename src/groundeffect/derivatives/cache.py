@@ -2,7 +2,8 @@
 
 Key: SHA-256 of what the numbers depend on: the aircraft's parameters and geometry as parsed
 (mesh density, airfoil mean lines, controls: the configuration's content, not its path), the
-source (``"vlm"``, ...), the package version and :data:`CACHE_FORMAT`. A file holds one record
+source (``"vlm"``, ...), the package version, the source code of the computing subpackages
+(:func:`code_fingerprint`) and :data:`CACHE_FORMAT`. A file holds one record
 per height z (the derivative set and its trim and clearance quantities); a command needing other
 heights computes only those and adds them. A file whose stored key, format, version or digest
 (SHA-256 of its records) does not match (edited, truncated, another version) is ignored and
@@ -47,13 +48,29 @@ def _version() -> str:
     return __version__
 
 
+#: Subpackages whose code the cached numbers depend on (their source is part of the key).
+CODE_PACKAGES = ("aero2d", "aero3d", "geometry", "derivatives", "config", "craft")
+
+
+def code_fingerprint() -> str:
+    """SHA-256 of the source files of :data:`CODE_PACKAGES`: a change of the computation
+    within one package version is a new key, never a stale hit."""
+    root = Path(__file__).resolve().parents[1]
+    h = hashlib.sha256()
+    for pkg in CODE_PACKAGES:
+        for f in sorted((root / pkg).glob("*.py")):
+            h.update(f.name.encode())
+            h.update(f.read_bytes())
+    return h.hexdigest()
+
+
 def cache_key(aircraft, source: str) -> str:
-    """Hex SHA-256 of the aircraft's parsed content, the source, the package version and the
-    cache format (heights are per record inside the file)."""
+    """Hex SHA-256 of the aircraft's parsed content, the source, the package version, the code
+    fingerprint and the cache format (heights are per record inside the file)."""
     with np.printoptions(threshold=10 ** 9, precision=17, floatmode="unique"):
         material = "\n".join([f"format={CACHE_FORMAT}", f"version={_version()}",
-                              f"source={source}", repr(aircraft.parameters),
-                              repr(aircraft.geometry)])
+                              f"code={code_fingerprint()}", f"source={source}",
+                              repr(aircraft.parameters), repr(aircraft.geometry)])
     return hashlib.sha256(material.encode("utf-8")).hexdigest()
 
 

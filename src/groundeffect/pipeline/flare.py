@@ -12,7 +12,6 @@ import numpy as np
 from groundeffect.dynamics.coefficients import build_coefficient_model
 from groundeffect.dynamics.modes import mode_by_name
 from groundeffect.errors import InputError
-from groundeffect.flare.closed_loop import FlareController
 from groundeffect.flare.law import FlareLaw
 from groundeffect.flare.root_locus import closed_loop_modes
 from groundeffect.pipeline.records import ReportInputs, StageOutput, retyped
@@ -65,7 +64,7 @@ def _P_unstable_top(table, params, V_R: float, T_v: float) -> Optional[float]:
     for z in P_CHECK_HEIGHTS:
         if table.z_min <= z <= table.z_max:
             P = mode_by_name(closed_loop_modes(table.at(float(z)), params,
-                                               FlareController(V_R, T_v)), "P")
+                                               FlareLaw(V_R, T_v)), "P")
             if not P.stable:
                 return float(z)
     return None
