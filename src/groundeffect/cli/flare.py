@@ -9,7 +9,8 @@ from typing import Annotated, Optional
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config
+from groundeffect.cli.common import (ConfigOption, JsonOption, NoCacheOption,
+                                     craft_derivatives_for, emit_json, load_config)
 from groundeffect.errors import InputError
 
 
@@ -30,7 +31,7 @@ def _touchdown_json(td, *, pitch_deg: float) -> dict:
 
 
 def _law_help() -> str:
-    from groundeffect.flare.law import LAW_NAMES
+    from groundeffect.flare.names import LAW_NAMES  # runs at import: no numpy here
 
     return "Flare law: " + "; ".join(f"'{k}': {v}" for k, v in LAW_NAMES.items()) + "."
 
@@ -96,6 +97,7 @@ def flare_command(
     source: Annotated[Optional[str], typer.Option(
         "--source", help="Derivative table: 'paper' (the configuration's table) or 'vlm'; "
                          "default: the file's table if it has one.", show_default=False)] = None,
+    no_cache: NoCacheOption = False,
     out: Annotated[Optional[Path], typer.Option(
         "--out", help="Folder for flare_history.csv and flare.png/.svg (created if missing).",
         show_default=False)] = None,
@@ -103,6 +105,7 @@ def flare_command(
 ) -> None:
     """Simulate the flare with a flare law (default the paper's two-term controller, Eqs.
     10-11, A1-A4) to touchdown."""
+    from groundeffect.craft.sets import default_source, sweep_heights
     from groundeffect.derivatives.sources import derivative_table
     from groundeffect.dynamics.coefficients import build_coefficient_model
     from groundeffect.flare.law import LAW_NAMES
@@ -124,7 +127,12 @@ def flare_command(
         _check("--entry-height", entry_height, low=0.0, strict=True, unit=" m", example="17")
 
     aircraft = load_config(config)
-    table, _ = derivative_table(aircraft, source=source)
+    if (source or default_source(aircraft)) == "paper":
+        table, _ = derivative_table(aircraft, source=source)
+    else:  # computed at the sweep heights down to the cruise height (or 0.5), cached
+        z_low = aircraft.cruise_z if aircraft.cruise_z is not None else 0.5
+        table = craft_derivatives_for(aircraft, sweep_heights(10.0, z_low), source=source,
+                                      no_cache=no_cache, extrapolate=False).table
     model = build_coefficient_model(table, ground_effect=not no_ground_effect)
     if law == "paper":
         params = {"V_R": gain, "T_v": Tv, **params}
@@ -161,7 +169,10 @@ def flare_command(
                    "status": result.status, "message": result.message,
                    "law": law, "law_parameters": flare_law.tunable(),
                    "gain": gain if law == "paper" else None,
-                   "Tv": Tv if law == "paper" else None, "ground_effect": not no_ground_effect,
+                   "Tv": Tv if law == "paper" else None,
+                   "V_R_rad_s2_per_m": gain if law == "paper" else None,
+                   "T_v_s": Tv if law == "paper" else None,
+                   "ground_effect": not no_ground_effect,
                    "glide_deg": glide_deg, "entry_height_m": inputs.H0,
                    "touchdown_height_m": touchdown_height, "throttle": inputs.throttle,
                    "files": files})

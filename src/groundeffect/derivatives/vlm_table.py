@@ -29,17 +29,19 @@ error.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
 import numpy as np
 
+from groundeffect.derivatives.clearance import check_clearance, trim_clearance
 from groundeffect.derivatives.height_stability import height_stability
 from groundeffect.derivatives.table import DerivativeSet, DerivativeTable
 from groundeffect.derivatives.trim import (TRIM_CONTROL, TrimPoint, solve_trim, with_deflection,
                                            with_incidence)
-from groundeffect.errors import InputError
+from groundeffect.errors import GeometryError, InputError
 from groundeffect.geometry.planform import AircraftGeometry, LiftingSurface
 
 #: Heights of Table A1.
@@ -74,7 +76,8 @@ class HeightDerivatives:
     ``deps_dalpha``: the downwash gradient used for C_malphadot [-];
     ``deps_dalpha_aircraft``: the static one of the whole aircraft rotated about the c.g. [-];
     ``Cm_it``: dC_m/d(tail angle of attack) used for C_malphadot [1/rad];
-    ``tail_arm``: l_t [m].
+    ``tail_arm``: l_t [m]. ``clearance``: the
+    :class:`~groundeffect.derivatives.clearance.Clearance` of the trim (None if not checked).
     """
 
     z: float
@@ -86,6 +89,7 @@ class HeightDerivatives:
     Cm_it: float
     tail_arm: float
     deps_dalpha_aircraft: float = float("nan")
+    clearance: Any = None
 
     @property
     def static_margin(self) -> float:
@@ -252,10 +256,13 @@ def _check_height(zk) -> float:
 
 
 def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: float | None,
-                              steps: Steps, control: str | None, alphadot: str):
+                              steps: Steps, control: str | None, alphadot: str,
+                              guess: TrimPoint | None = None):
     """Trim in free air, fix the profile drag, then trim and differentiate at each height from
-    the highest down (each trim starts from the one above). Returns (free, profile_CD, results)
-    with results in descending z."""
+    the highest down (each trim starts from the one above); a trim that leaves less ground
+    clearance than :mod:`groundeffect.derivatives.clearance` asks is refused. Returns (free, profile_CD, results)
+    with results in descending z. ``guess``: a trim point near the highest height (e.g. a
+    cached one just above it) to start from instead of the free-air trim."""
     g = _check_reference(aircraft)
     zs = [_check_height(zk) for zk in zs]
     CL_0 = aircraft.parameters.CL_0
@@ -264,14 +271,25 @@ def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: floa
         profile_CD = _profile_drag(aircraft, free)
     results = []
     for zk in sorted(zs, reverse=True):
-        guess = results[-1].trim if results else free
-        trim = solve_trim(g, CL_target=CL_0, height=zk * g.c_ref, control=control,
-                          alpha_guess=guess.alpha,
-                          deflection_guess=0.0 if math.isnan(guess.deflection)
-                          else guess.deflection, jacobian_guess=guess.jacobian)
-        results.append(derivatives_at(g, z=zk, CL_0=CL_0, profile_CD=profile_CD,
-                                      control=control, steps=steps, trim=trim,
-                                      alphadot=alphadot))
+        start = results[-1].trim if results else (guess if guess is not None else free)
+        try:
+            trim = solve_trim(g, CL_target=CL_0, height=zk * g.c_ref, control=control,
+                              alpha_guess=start.alpha,
+                              deflection_guess=0.0 if math.isnan(start.deflection)
+                              else start.deflection, jacobian_guess=start.jacobian)
+        except GeometryError as exc:
+            above = results[-1].clearance if results else None
+            hint = (f"; the lowest valid height is about z = {above.lowest_valid_z:.3g} (from "
+                    f"the trim at z = {above.z:.4g}): give heights above it"
+                    if above is not None else "; give a larger height")
+            raise GeometryError(f"height z = {zk:g} is below the lowest valid height: trimming "
+                                f"there puts the aircraft into the ground ({exc}){hint}"
+                                ) from None
+        clearance = check_clearance(trim_clearance(trim, g.c_ref),
+                                    results[-1].clearance if results else None)
+        hd = derivatives_at(g, z=zk, CL_0=CL_0, profile_CD=profile_CD, control=control,
+                            steps=steps, trim=trim, alphadot=alphadot)
+        results.append(dataclasses.replace(hd, clearance=clearance))
     return free, float(profile_CD), results
 
 
@@ -332,7 +350,15 @@ def sweep_alpha(geometry: AircraftGeometry, *, alphas: Sequence[float],
                 steps: Steps = Steps()) -> AlphaSweep:
     """C_L, C_D, C_m (and HS) of ``geometry`` at each alpha [rad] and height z (None = free
     air), controls as configured."""
-    solve_vlm = _solver()
+    from groundeffect.aero3d import assemble_vlm, solve_assembled
+    from groundeffect.geometry.lattice import build_lattice
+
+    lattice = build_lattice(geometry)  # the lattice depends on neither alpha nor H: build once
+
+    def solve_vlm(geometry, *, alpha, height):  # = aero3d.solve_vlm on the shared lattice
+        return solve_assembled(assemble_vlm(geometry, alpha=alpha, height=height,
+                                            lattice=lattice))
+
     a = np.asarray(alphas, dtype=float)
     zs = np.array([np.nan if z is None else float(z) for z in heights])
     shape = (zs.size, a.size)
@@ -352,16 +378,24 @@ def sweep_alpha(geometry: AircraftGeometry, *, alphas: Sequence[float],
 
 
 def compare_with_paper(result: VLMDerivatives, paper: DerivativeTable) -> dict[str, Any]:
-    """Both tables at the paper's heights, by derivative name: {name: {"z": [...],
-    "vlm": [...], "paper": [...]}}; the VLM table is interpolated only if its heights differ.
-    ``paper``: Table A1 (``load_aircraft(None).derivatives``, errata applied)."""
+    """Both tables by derivative name: {name: {"z": paper heights, "paper": [...], "vlm": the
+    VLM table at the paper's heights (interpolated only if its heights differ; None where a
+    paper height is outside the VLM table: never extrapolated), "vlm_z": the VLM table's own
+    heights, "vlm_own": its values there}}. ``paper``: Table A1
+    (``load_aircraft(None).derivatives``, errata applied)."""
     zs = paper.z[::-1]
+    table = result.table
+    tol = 1e-12 * table.z_max
+    inside = (zs >= table.z_min - tol) & (zs <= table.z_max + tol)
     out: dict[str, Any] = {}
     for name in ("CL_alpha", "CL_z", "CD_alpha", "CD_z", "Cm_alpha", "Cm_z", "Cm_alphadot",
                  "Cm_q", "HS"):
-        out[name] = {"z": zs.tolist(),
-                     "vlm": np.atleast_1d(result.table.value(name, zs, extrapolate=True)).tolist(),
-                     "paper": np.atleast_1d(paper.value(name, zs)).tolist()}
+        vlm = [float(table.value(name, float(zk))) if ok else None
+               for zk, ok in zip(zs, inside)]
+        out[name] = {"z": zs.tolist(), "vlm": vlm,
+                     "paper": np.atleast_1d(paper.value(name, zs)).tolist(),
+                     "vlm_z": table.z[::-1].tolist(),
+                     "vlm_own": np.asarray(table.column(name))[::-1].tolist()}
     return out
 
 
