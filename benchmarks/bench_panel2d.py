@@ -46,15 +46,15 @@ def main() -> None:
     a1 = np.radians(4.0)
     sweep = np.radians(SWEEP_DEG)
     solve_section(af, a1, repanel=False)  # warm-up (numba cache)
-    solve_section(af, a1, height_over_chord=0.5, repanel=False)
+    solve_section(af, a1, h_over_c=0.5, repanel=False)
     res = {"panels": args.panels, "sweep_angles": int(sweep.size)}
     s, res["ours_single_free_s"] = best(lambda: solve_section(af, a1, repanel=False), repeat)
     res["ours_CL_circulation"] = float(s.CL_circulation[0])
     _, res["ours_single_ground_s"] = best(
-        lambda: solve_section(af, a1, height_over_chord=0.5, repanel=False), repeat)
+        lambda: solve_section(af, a1, h_over_c=0.5, repanel=False), repeat)
     _, res["ours_sweep_free_s"] = best(lambda: solve_section(af, sweep, repanel=False), repeat)
     _, res["ours_sweep_ground_s"] = best(
-        lambda: solve_section(af, sweep, height_over_chord=0.5, repanel=False), repeat)
+        lambda: solve_section(af, sweep, h_over_c=0.5, repanel=False), repeat)
     pairs = sweep.size * args.panels * args.panels
     # Image-kernel flops over the whole sweep time (which also holds the 21 LU solves): a lower
     # bound on the kernel's rate.

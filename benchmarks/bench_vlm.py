@@ -61,7 +61,7 @@ def best(fn, repeat: int):
 
 def ours(n_chord, n_span, height, repeat):
     g = wing(n_chord, n_span)
-    system, t_asm = best(lambda: assemble_vlm(g, alpha=ALPHA, height=height), repeat)
+    system, t_asm = best(lambda: assemble_vlm(g, alpha=ALPHA, H=height), repeat)
     sol, t_sol = best(lambda: solve_assembled(system), repeat)
     p = system.placed
     lat = p.lattice
@@ -131,12 +131,12 @@ def checks() -> None:
     c[-1] = 0.02 * c[-2]
     circ = _planform("circle", [(float(np.sin(t)), float(cc), float(-cc / 2))
                                 for t, cc in zip(th, c)], n_chord=8, n_span=40)
-    r = solve_vlm(circ, alpha=a1, height=None)
+    r = solve_vlm(circ, alpha=a1, H=None)
     print(f"circular wing CL_alpha = {r.CL * circ.S_ref / np.pi / a1:.4f} per rad "
           "(exact lifting-surface value 1.790, Kinner)")
     a2 = np.radians(2.0)
     cla = [solve_vlm(_planform("w", [(0.0, 1.0, 0.0), (3.0, 1.0, 0.0)], n_span=n,
-                               spacing="uniform"), alpha=a2, height=None).CL / a2
+                               spacing="uniform"), alpha=a2, H=None).CL / a2
            for n in (10, 20, 40, 80)]
     d = -np.diff(cla)
     print("rectangular AR 6, 4 x n per half (n = 10, 20, 40, 80): CL_alpha = "
@@ -146,7 +146,7 @@ def checks() -> None:
           f"{2 * np.pi * 6 / (2 + np.sqrt(40)):.4f}")
     for AR in (10.0, 20.0, 40.0):
         g = _planform("w", [(0.0, 1.0, 0.0), (AR / 2, 1.0, 0.0)], n_span=int(4 * AR))
-        v = solve_vlm(g, alpha=a1, height=None).CL / a1
+        v = solve_vlm(g, alpha=a1, H=None).CL / a1
         n = np.arange(1, 120, 2)
         t = np.linspace(np.pi / 2, 0.0, 61)[:-1]
         mu = 2 * np.pi / (4 * AR)
@@ -157,12 +157,12 @@ def checks() -> None:
               f"({100 * (ll / v - 1):+.2f} %, times A: {AR * (ll / v - 1):.3f})")
     taper = _planform("w", [(0.0, 1.0, -0.25), (2.8, 0.4, -0.1)], n_span=40)
     a3 = np.radians(3.0)
-    free = solve_vlm(taper, alpha=a3, height=None)
+    free = solve_vlm(taper, alpha=a3, H=None)
     k0 = free.CDi / free.CL ** 2
     print(f"AR 8 taper 0.4: span efficiency {1 / (np.pi * 8 * k0):.4f}; "
           f"Trefftz / near-field drag {free.CDi / free.CD_near_field:.4f}")
     for hb in (0.05, 0.1, 0.15, 0.2, 0.3):
-        ge = solve_vlm(taper, alpha=a3, height=hb * taper.b_ref)
+        ge = solve_vlm(taper, alpha=a3, H=hb * taper.b_ref)
         ratio = ge.CDi / ge.CL ** 2 / k0
         w = 1 - (1 - 1.32 * hb) / (1.05 + 7.4 * hb)
         print(f"  h/b = {hb:.2f}: CDi ratio {ratio:.4f}, Wieselsberger {w:.4f} "
@@ -294,7 +294,7 @@ def main(argv=None) -> int:
             print(describe())
         return 0
     wing(2, 2)
-    assemble_vlm(wing(2, 2), alpha=ALPHA, height=1.0)  # compile / load the kernel
+    assemble_vlm(wing(2, 2), alpha=ALPHA, H=1.0)  # compile / load the kernel
     meshes = [(4, 25), (5, 50), (8, 63), (10, 100)] if not args.quick else [(4, 25), (5, 50)]
     rows = []
     for nc, ns in meshes:

@@ -35,7 +35,7 @@ def main(deck: str, t_spawn: float) -> None:
     K.horseshoe_influence(one + [0, 0, 5.0], one, one + [0, 1.0, 0], one + [1.0, 0, 0],
                           one + [1.0, 1.0, 0], np.array([-1]), mirror_y=True, ground=True)
     mark("kernel load (numba cache)")
-    system = S.assemble_vlm(g, alpha=math.radians(4.0), height=H)
+    system = S.assemble_vlm(g, alpha=math.radians(4.0), H=H)
     mark("assembly (lattice, placement, kernel)")
     p, lat = system.placed, system.placed.lattice
     normals = p.normals(system.checked_deflections)

@@ -322,9 +322,9 @@ def test_sections_stage_rows_match_a_direct_panel_solve(inputs):
             continue
         h = r["height_over_chord"]
         s = solve_section(af, np.radians([r["alpha_deg"]]),
-                          height_over_chord=None if h is None else np.array([h]))
+                          h_over_c=None if h is None else np.array([h]))
         assert r["CL"] == pytest.approx(float(s.CL[0]), rel=1e-6, abs=1e-9)
-    assert len(out.data.fields) == 2 and out.data.fields[0].height_over_chord is None
+    assert len(out.data.fields) == 2 and out.data.fields[0].h_over_c is None
     plt.close("all")
 
 
@@ -372,7 +372,7 @@ def test_section_grid_moment_about_any_point_is_the_panel_solution_about_it():
     assert np.isnan(grid.CL[1, 1])                      # touches the ground at 12 deg, h/c 0.1
     for x_cg in (0.1, 0.4):
         Cma, Cmz = grid.moment_derivatives_about(x_cg)
-        direct = section_derivatives(af, np.radians(2.0), height_over_chord=0.5,
+        direct = section_derivatives(af, np.radians(2.0), h_over_c=0.5,
                                      moment_reference=(x_cg, 0.0))
         assert Cma[0, 0] == pytest.approx(direct.Cm_alpha, rel=1e-9)
         assert Cmz[0, 0] == pytest.approx(direct.Cm_z, rel=1e-9)

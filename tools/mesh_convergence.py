@@ -28,7 +28,7 @@ def flat_ar10(n_span: int, mesh_rule: str) -> AircraftGeometry:
 
 
 def lift_slope(n_span: int, mesh_rule: str) -> float:
-    return solve_vlm(flat_ar10(n_span, mesh_rule), alpha=ALPHA, height=None).CL / ALPHA
+    return solve_vlm(flat_ar10(n_span, mesh_rule), alpha=ALPHA, H=None).CL / ALPHA
 
 
 def table(strips=STRIPS, reference_strips: int = 320) -> list[tuple[int, float, float]]:

@@ -13,7 +13,7 @@ from groundeffect.geometry.airfoil import load_section
 
 @pytest.fixture(scope="module")
 def ground_solution():
-    return solve_section(load_section("clarky"), np.radians(5.0), height_over_chord=0.25,
+    return solve_section(load_section("clarky"), np.radians(5.0), h_over_c=0.25,
                          n_panels=100)
 
 
@@ -49,7 +49,7 @@ def test_lift_curves_equal_direct_solves_and_mark_ground_contact():
     assert not free.touches.any()
     # At h/c = 0.1, alpha = 9 deg puts the trailing edge 0.017 c below the ground.
     assert low.touches.tolist() == [False, False, True] and np.isnan(low.CL[2])
-    direct = solve_section(af, alpha[:2], height_over_chord=0.1, n_panels=120)
+    direct = solve_section(af, alpha[:2], h_over_c=0.1, n_panels=120)
     np.testing.assert_allclose(low.CL[:2], direct.CL, rtol=1e-12)
     np.testing.assert_allclose(free.Cm_c4, solve_section(af, alpha, n_panels=120).Cm_c4,
                                rtol=1e-12)
@@ -68,7 +68,7 @@ def test_figures_draw_one_line_per_height_and_save(tmp_path):
     np.testing.assert_allclose(ax_l.lines[1].get_ydata(), curves[1].CL)
     assert "[deg]" in ax_l.get_xlabel()
     save_figure(fig, tmp_path / "fig3.png")
-    s = solve_section(af, np.radians(4.0), height_over_chord=0.3, n_panels=60)
+    s = solve_section(af, np.radians(4.0), h_over_c=0.3, n_panels=60)
     fig2 = plot_streamlines([flow_field(s, n_x=30, n_z=30)])
     assert "Fig. 2" in fig2._suptitle.get_text()
     save_figure(fig2, tmp_path / "fig2.png")
@@ -95,6 +95,6 @@ def test_lift_curves_moment_about_a_chosen_reference():
     (c4,) = lift_curves(af, alpha, [0.3], n_panels=80)
     np.testing.assert_allclose(c4.Cm, c4.Cm_c4, rtol=1e-13)
     (cg,) = lift_curves(af, alpha, [0.3], n_panels=80, moment_reference=(0.15, 0.0))
-    direct = solve_section(af, alpha, height_over_chord=0.3, n_panels=80).Cm_about(0.15, 0.0)
+    direct = solve_section(af, alpha, h_over_c=0.3, n_panels=80).Cm_about(0.15, 0.0)
     np.testing.assert_allclose(cg.Cm, direct, rtol=1e-12)
     assert cg.moment_reference == (0.15, 0.0)

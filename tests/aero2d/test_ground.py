@@ -21,7 +21,7 @@ def clarky():
 
 @pytest.mark.parametrize("h", [0.15, 0.5, 2.0])
 def test_normal_velocity_on_the_ground_vanishes_at_nonzero_alpha(clarky, h):
-    s = solve_section(clarky, np.radians([-2.0, 5.0]), height_over_chord=h)
+    s = solve_section(clarky, np.radians([-2.0, 5.0]), h_over_c=h)
     xs = np.linspace(-3.0, 4.0, 57)
     for k in range(2):
         x, z, g = s.x[k], s.z[k], s.gamma[k]
@@ -36,7 +36,7 @@ def test_normal_velocity_on_the_ground_vanishes_at_nonzero_alpha(clarky, h):
 def test_section_contour_is_a_streamline_converging_at_second_order(clarky):
     spreads = []
     for n in (80, 160, 320):
-        s = solve_section(clarky, np.radians(6.0), height_over_chord=0.3, n_panels=n)
+        s = solve_section(clarky, np.radians(6.0), h_over_c=0.3, n_panels=n)
         psi = streamfunction_at(s.x[0], s.z[0], s.x[0], s.z[0], s.gamma[0], ground=True)
         spreads.append(np.ptp(psi))
     orders = np.log2(np.array(spreads[:-1]) / np.array(spreads[1:]))
@@ -51,17 +51,17 @@ def test_large_height_recovers_free_air_with_the_analytic_first_order_term(clark
     free = solve_section(clarky, a)
     errs = []
     for h in (10.0, 100.0, 1000.0):
-        s = solve_section(clarky, a, height_over_chord=h)
+        s = solve_section(clarky, a, h_over_c=h)
         errs.append(np.max(np.abs(s.CL - free.CL)))
         np.testing.assert_allclose(s.Cm_c4, free.Cm_c4, atol=20.0 / h**1)
-    s = solve_section(clarky, a, height_over_chord=1e4)
+    s = solve_section(clarky, a, h_over_c=1e4)
     np.testing.assert_allclose(1e4 * (s.CL - free.CL), -free.CL**2 / (4 * np.pi), rtol=2e-3,
                                atol=2e-4)  # 2e-8 in CL: roundoff of the differences
     assert errs[-1] < 2e-4 and 8 < errs[0] / errs[1] < 12 and 9 < errs[1] / errs[2] < 11
 
 
 def test_image_solution_equals_explicit_two_body_free_air_solution(clarky):
-    s = solve_section(clarky, np.radians(4.0), height_over_chord=0.3)
+    s = solve_section(clarky, np.radians(4.0), h_over_c=0.3)
     x, z = s.x[0], s.z[0]
     # The mirrored body, re-ordered to stay counter-clockwise, in free air with the real one.
     two = solve_bodies([(x, z), (x[::-1], -z[::-1])], ground=False)
@@ -75,7 +75,7 @@ def test_image_solution_equals_explicit_two_body_free_air_solution(clarky):
 def test_convergence_under_refinement_at_h_over_c_0_1(clarky):
     a = np.radians(4.0)
     ns = (80, 160, 320, 640)
-    sols = [solve_section(clarky, a, height_over_chord=0.1, n_panels=n) for n in ns]
+    sols = [solve_section(clarky, a, h_over_c=0.1, n_panels=n) for n in ns]
     CL = np.array([s.CL[0] for s in sols])
     Cm = np.array([s.Cm_c4[0] for s in sols])
     for q in (CL, Cm):
@@ -90,15 +90,15 @@ def test_convergence_under_refinement_at_h_over_c_0_1(clarky):
 def test_ground_batch_equals_single_conditions(clarky):
     a = np.radians([0.0, 3.0, 6.0])
     h = np.array([0.2, 0.4, 0.8])
-    batch = solve_section(clarky, a, height_over_chord=h)
+    batch = solve_section(clarky, a, h_over_c=h)
     for k in range(3):
-        one = solve_section(clarky, a[k], height_over_chord=h[k])
+        one = solve_section(clarky, a[k], h_over_c=h[k])
         assert one.CL[0] == pytest.approx(batch.CL[k], rel=1e-12)
         assert one.Cm_c4[0] == pytest.approx(batch.Cm_c4[k], rel=1e-12)
 
 
 def test_pressure_lift_differs_from_freestream_circulation_lift_near_ground(clarky):
-    s = solve_section(clarky, np.radians(4.0), height_over_chord=0.15)
+    s = solve_section(clarky, np.radians(4.0), h_over_c=0.15)
     assert abs(s.CL[0] - s.CL_circulation[0]) > 0.05
     # Total x-force on the pair is zero and, by mirror symmetry, equal on both: no drag.
     assert abs(s.CD_pressure[0]) < 1e-3
@@ -108,9 +108,9 @@ def test_contour_touching_the_ground_is_refused_with_point_and_clearance(clarky)
     # Pivot at c/4, h/c = 0.05: at alpha = 6 deg the trailing edge is ~0.03 c below the ground.
     with pytest.raises(GeometryError, match=r"reaches the ground: its point x/c = 1\.0000.*"
                                             r"clearance -0\.0[0-9]+ c <= 0.*alpha = 6\.00 deg"):
-        solve_section(clarky, np.radians(6.0), height_over_chord=0.05)
+        solve_section(clarky, np.radians(6.0), h_over_c=0.05)
     with pytest.raises(InputError, match="must be > 0"):
-        solve_section(clarky, 0.0, height_over_chord=-1.0)
+        solve_section(clarky, 0.0, h_over_c=-1.0)
     with pytest.raises(InputError, match="pivot"):
         solve_section(clarky, 0.0, pivot=1.5)
     with pytest.raises(InputError, match="finite"):
@@ -119,13 +119,13 @@ def test_contour_touching_the_ground_is_refused_with_point_and_clearance(clarky)
 
 def test_derivatives_equal_finite_differences_with_a_halved_step(clarky):
     a, h = np.radians(4.0), 0.3
-    d1 = section_derivatives(clarky, a, height_over_chord=h)
-    d2 = section_derivatives(clarky, a, height_over_chord=h, d_alpha=5e-4, dz_relative=5e-4)
+    d1 = section_derivatives(clarky, a, h_over_c=h)
+    d2 = section_derivatives(clarky, a, h_over_c=h, d_alpha=5e-4, dz_relative=5e-4)
     for name in ("CL_alpha", "CL_z", "Cm_alpha", "Cm_z"):
         assert getattr(d1, name) == pytest.approx(getattr(d2, name), rel=1e-5, abs=1e-7)
     # A wide independent check: secant over +-0.05 h.
-    lo = solve_section(clarky, a, height_over_chord=0.95 * h).CL[0]
-    hi = solve_section(clarky, a, height_over_chord=1.05 * h).CL[0]
+    lo = solve_section(clarky, a, h_over_c=0.95 * h).CL[0]
+    hi = solve_section(clarky, a, h_over_c=1.05 * h).CL[0]
     assert d1.CL_z == pytest.approx((hi - lo) / (0.1 * h), rel=2e-2)
     assert d1.HS == pytest.approx(height_stability(d1.CL_alpha, d1.CL_z, d1.Cm_alpha, d1.Cm_z))
 
@@ -134,14 +134,14 @@ def test_moment_reference_changes_HS_as_equation_4_says(clarky):
     # Moving the moment reference to x_r changes Cm_z and Cm_alpha by (x_r - 0.25) times the
     # corresponding normal-force derivatives; HS is then CL_z - Cm_z/Cm_alpha CL_alpha again.
     a, h = np.radians(3.0), 0.4
-    d4 = section_derivatives(clarky, a, height_over_chord=h)
-    d0 = section_derivatives(clarky, a, height_over_chord=h, moment_reference=(0.0, 0.0))
+    d4 = section_derivatives(clarky, a, h_over_c=h)
+    d0 = section_derivatives(clarky, a, h_over_c=h, moment_reference=(0.0, 0.0))
     assert d0.CL_alpha == d4.CL_alpha and d0.CL_z == d4.CL_z
     assert d0.Cm_alpha < d4.Cm_alpha < 0  # a forward reference is stiffer in pitch
     # The transfer by hand: the leading edge lies 0.25 c ahead of the quarter chord along the
     # chord, which is rotated nose-up by alpha, so Cm_0 = Cm_c4 - 0.25 (CL cos a + CD sin a).
     # The CD terms (inviscid CD ~ 1e-4) are dropped from the derivatives: tolerance 1e-4.
-    CD = solve_section(clarky, a, height_over_chord=h).CD_pressure[0]
+    CD = solve_section(clarky, a, h_over_c=h).CD_pressure[0]
     assert d0.Cm == pytest.approx(d4.Cm - 0.25 * (d4.CL * np.cos(a) + CD * np.sin(a)),
                                   rel=1e-9)
     assert d0.Cm_alpha == pytest.approx(
@@ -152,7 +152,7 @@ def test_moment_reference_changes_HS_as_equation_4_says(clarky):
 
 def test_free_air_derivatives_have_no_height_terms(clarky):
     d = section_derivatives(clarky, np.radians(2.0))
-    assert d.CL_z == 0.0 and d.Cm_z == 0.0 and d.height_over_chord is None
+    assert d.CL_z == 0.0 and d.Cm_z == 0.0 and d.h_over_c is None
     assert 6.5 < d.CL_alpha < 7.2  # 2 pi (1 + ~0.8 t/c), t/c = 11.7 %
 
 
@@ -170,13 +170,13 @@ def test_clarky_ram_effect_and_height_instability_as_in_the_paper(clarky):
     neg_free, neg_low = lift_curves(clarky, np.radians([-4.0]), [None, 0.25], n_panels=120)
     assert neg_low.CL[0] < neg_free.CL[0] - 0.2
     for h in (0.5, 0.25, 0.15):
-        d = section_derivatives(clarky, np.radians(4.0), height_over_chord=h, n_panels=120)
+        d = section_derivatives(clarky, np.radians(4.0), h_over_c=h, n_panels=120)
         assert d.CL_z < 0 and d.Cm_z > 0 and d.Cm_alpha < 0 and d.HS > 0
 
 
 def test_mismatched_height_and_alpha_lengths_are_input_errors(clarky):
     with pytest.raises(InputError, match="one height or one per alpha"):
-        solve_section(clarky, np.radians([1.0, 2.0, 3.0]), height_over_chord=[0.3, 0.4])
+        solve_section(clarky, np.radians([1.0, 2.0, 3.0]), h_over_c=[0.3, 0.4])
 
 
 def test_open_contour_without_repanelling_is_refused(clarky):

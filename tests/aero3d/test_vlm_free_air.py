@@ -28,7 +28,7 @@ def test_rectangular_lift_slope_matches_aerosandbox_on_the_same_mesh():
                                   chordwise_spacing_function=asb.numpy.linspace,
                                   spanwise_spacing_function=asb.numpy.linspace)
     theirs = vlm.run()["CL"]
-    ours = solve_vlm(rectangular(span_spacing="uniform"), alpha=ALPHA, height=None).CL
+    ours = solve_vlm(rectangular(span_spacing="uniform"), alpha=ALPHA, H=None).CL
     assert ours == pytest.approx(theirs, rel=2e-3)
 
 
@@ -38,7 +38,7 @@ def test_circular_wing_lift_slope_against_the_exact_lifting_surface_value():
     memory, see docs/vlm_solver.md). Tolerance 1 % (the 80-edge polygonal planform
     and the 8 x 40 lattice; measured 1.7917, 0.1 % high)."""
     g = circular()
-    r = solve_vlm(g, alpha=np.radians(1.0), height=None)
+    r = solve_vlm(g, alpha=np.radians(1.0), H=None)
     # coefficients on the true disc area pi (the polygon's area differs by 6e-5)
     assert r.CL * g.S_ref / np.pi / np.radians(1.0) == pytest.approx(1.790, rel=0.01)
 
@@ -63,7 +63,7 @@ def test_rectangular_lift_slope_against_tucks_lifting_surface_value(AR):
     2 CL(2n) - CL(n) within 0.5 % (measured -0.08 % and -0.04 %)."""
     n = int(round(20 * AR / 6.0))
     coarse, fine = (solve_vlm(rectangular(AR=AR, n_span=k, span_spacing="uniform"), alpha=ALPHA,
-                              height=None).CL / ALPHA for k in (n, 2 * n))
+                              H=None).CL / ALPHA for k in (n, 2 * n))
     ref = tuck_rectangular(AR)
     assert fine == pytest.approx(ref, rel=0.02)
     assert 2 * fine - coarse == pytest.approx(ref, rel=5e-3)
@@ -78,7 +78,7 @@ def test_rectangular_wing_tends_to_lifting_line_theory_at_large_aspect_ratio():
     rel = {}
     for AR in (10.0, 20.0, 40.0):
         vlm = solve_vlm(rectangular(AR=AR, n_span=int(4 * AR)), alpha=np.radians(1.0),
-                        height=None).CL / np.radians(1.0)
+                        H=None).CL / np.radians(1.0)
         rel[AR] = lifting_line_rectangular(AR) / vlm - 1.0
     assert rel[40.0] == pytest.approx(0.0, abs=0.015)
     scaled = np.array([r * AR for AR, r in rel.items()])
@@ -90,7 +90,7 @@ def test_rectangular_lift_slope_converges_at_first_order():
     known order of midpoint-collocation horseshoe lattices with uniform spacing); the
     Richardson-extrapolated limit is within 0.5 % of the finest mesh."""
     cla = np.array([solve_vlm(rectangular(n_span=n, span_spacing="uniform"), alpha=ALPHA,
-                              height=None).CL / ALPHA for n in (10, 20, 40, 80)])
+                              H=None).CL / ALPHA for n in (10, 20, 40, 80)])
     d = -np.diff(cla)
     order = np.log2(d[:-1] / d[1:])
     assert np.all(d > 0)
@@ -105,7 +105,7 @@ def test_elliptic_wing_lift_slope_against_helmbold_and_span_efficiency():
     wings; at A = 10 lifting-surface values lie a little below it. Tolerance 2 %. An elliptic
     wing's induced drag is CL^2 / (pi A) (e = 1): within 1 % on this mesh."""
     g = elliptic(n_span=80)
-    r = solve_vlm(g, alpha=ALPHA, height=None)
+    r = solve_vlm(g, alpha=ALPHA, H=None)
     A = g.b_ref ** 2 / g.S_ref
     helmbold = 2 * np.pi * A / (2 + np.sqrt(A * A + 4))
     assert r.CL / ALPHA == pytest.approx(helmbold, rel=0.02)
@@ -114,8 +114,8 @@ def test_elliptic_wing_lift_slope_against_helmbold_and_span_efficiency():
 
 def test_symmetric_wing_gives_symmetric_gamma_and_halved_equals_full():
     g = rectangular(n_span=12, tail=True)
-    half = solve_vlm(g, alpha=np.radians(5.0), height=None, q_hat=0.05)
-    full = solve_vlm(g, alpha=np.radians(5.0), height=None, q_hat=0.05, use_symmetry=False)
+    half = solve_vlm(g, alpha=np.radians(5.0), H=None, q_hat=0.05)
+    full = solve_vlm(g, alpha=np.radians(5.0), H=None, q_hat=0.05, use_symmetry=False)
     assert not full.lattice.symmetric and half.lattice.symmetric
     lat = full.lattice
     # each panel's mirror partner: same x, z and opposite y of the collocation point
@@ -142,24 +142,24 @@ def test_trefftz_drag_equals_near_field_drag_for_a_flat_wing(mesh_rule, rel):
 
     g = rectangular(n_span=40)
     g = dataclasses.replace(g, surfaces=(dataclasses.replace(g.wing, mesh_rule=mesh_rule),))
-    r = solve_vlm(g, alpha=ALPHA, height=None)
+    r = solve_vlm(g, alpha=ALPHA, H=None)
     assert r.CD_near_field == pytest.approx(r.CDi, rel=rel)
     assert r.CD == r.CDi
 
 
 def test_zero_alpha_flat_wing_has_no_lift_and_pitch_damping_is_negative():
-    flat = solve_vlm(rectangular(n_span=10), alpha=0.0, height=None)
+    flat = solve_vlm(rectangular(n_span=10), alpha=0.0, H=None)
     assert abs(flat.CL) < 1e-12 and abs(flat.Cm) < 1e-12
     g = rectangular(n_span=10, tail=True)
-    r0 = solve_vlm(g, alpha=0.0, height=None, control_deflections={"elevator": 0.0})
-    rq = solve_vlm(g, alpha=0.0, height=None, q_hat=0.1)
+    r0 = solve_vlm(g, alpha=0.0, H=None, control_deflections={"elevator": 0.0})
+    rq = solve_vlm(g, alpha=0.0, H=None, q_hat=0.1)
     assert rq.Cm - r0.Cm < 0  # tail aft of the c.g. damps a nose-up pitch rate
 
 
 def test_elevator_down_adds_tail_lift_and_pitches_nose_down():
     g = rectangular(n_span=10, tail=True)
-    r0 = solve_vlm(g, alpha=np.radians(2.0), height=None)
-    rd = solve_vlm(g, alpha=np.radians(2.0), height=None,
+    r0 = solve_vlm(g, alpha=np.radians(2.0), H=None)
+    rd = solve_vlm(g, alpha=np.radians(2.0), H=None,
                    control_deflections={"elevator": np.radians(5.0)})
     assert rd.CL_surface["tail"] > r0.CL_surface["tail"]
     assert rd.Cm < r0.Cm  # trailing-edge-down elevator: nose down

@@ -21,7 +21,7 @@ def test_zero_normal_velocity_on_the_ground_plane_at_incidence(H):
     """The solved lattice plus its images leaves w = 0 on z = 0 (alpha = 6 deg, the geometry
     rotated, the freestream parallel to the ground); the real lattice alone does not."""
     g = rectangular(n_span=12, tail=True)
-    system = assemble_vlm(g, alpha=ALPHA, height=H)
+    system = assemble_vlm(g, alpha=ALPHA, H=H)
     sol = solve_assembled(system, q_hat=0.03)
     p = system.placed
     xs, ys = np.meshgrid(np.linspace(-2.0, 8.0, 21), np.linspace(-4.0, 4.0, 17))
@@ -39,7 +39,7 @@ def test_image_solution_equals_explicit_mirror_wing_in_free_air():
     with the image solution."""
     g = rectangular(n_span=10)
     H = 0.4
-    system = assemble_vlm(g, alpha=ALPHA, height=H)
+    system = assemble_vlm(g, alpha=ALPHA, H=H)
     img = solve_assembled(system)
     p = system.placed
     f = np.array([1.0, 1.0, -1.0])
@@ -66,12 +66,12 @@ def test_image_solution_equals_explicit_mirror_wing_in_free_air():
 
 def test_large_height_recovers_free_air_as_inverse_square():
     g = rectangular(n_span=10)
-    free = solve_vlm(g, alpha=ALPHA, height=None)
+    free = solve_vlm(g, alpha=ALPHA, H=None)
     H = np.array([20.0, 40.0, 80.0])
-    dCL = np.array([solve_vlm(g, alpha=ALPHA, height=h).CL - free.CL for h in H])
+    dCL = np.array([solve_vlm(g, alpha=ALPHA, H=h).CL - free.CL for h in H])
     order = np.diff(np.log(np.abs(dCL))) / np.diff(np.log(H))
     np.testing.assert_allclose(order, -2.0, atol=0.1)  # far field of the image: a dipole-like
-    far = solve_vlm(g, alpha=ALPHA, height=1e5)
+    far = solve_vlm(g, alpha=ALPHA, H=1e5)
     for name in ("CL", "CDi", "Cm"):
         assert getattr(far, name) == pytest.approx(getattr(free, name), rel=1e-7)
 
@@ -85,8 +85,8 @@ def test_induced_drag_ratio_against_wieselsberger(h_over_b, tol):
     the loading departs further from elliptic in ground effect)."""
     g = tapered()
     a = np.radians(3.0)
-    free = solve_vlm(g, alpha=a, height=None)
-    ge = solve_vlm(g, alpha=a, height=h_over_b * g.b_ref)
+    free = solve_vlm(g, alpha=a, H=None)
+    ge = solve_vlm(g, alpha=a, H=h_over_b * g.b_ref)
     ratio = (ge.CDi / ge.CL ** 2) / (free.CDi / free.CL ** 2)
     sigma = (1 - 1.32 * h_over_b) / (1.05 + 7.4 * h_over_b)
     assert ratio == pytest.approx(1 - sigma, rel=tol)
@@ -94,7 +94,7 @@ def test_induced_drag_ratio_against_wieselsberger(h_over_b, tol):
 
 def test_ground_raises_lift_of_a_flat_wing():
     g = rectangular(n_span=10)
-    cl = [solve_vlm(g, alpha=ALPHA, height=h).CL for h in (0.25, 0.5, 1.0, 4.0)]
+    cl = [solve_vlm(g, alpha=ALPHA, H=h).CL for h in (0.25, 0.5, 1.0, 4.0)]
     assert np.all(np.diff(cl) < 0)
 
 
@@ -104,10 +104,10 @@ def test_point_below_the_ground_is_refused_with_a_clear_message():
     with pytest.raises(GeometryError, match=r"surface 'wing': panel corner \(x, y, z\) = "
                                             r"\(.*\) m is at or below the ground at alpha = "
                                             r"20.00 deg, H = 0.2 m; increase H or reduce alpha"):
-        solve_vlm(g, alpha=np.radians(20.0), height=0.2)
+        solve_vlm(g, alpha=np.radians(20.0), H=0.2)
     # the tail is checked too: it is the lowest part at 20 deg
     with pytest.raises(GeometryError, match="surface 'tail'"):
-        solve_vlm(rectangular(n_span=6, tail=True), alpha=np.radians(20.0), height=0.5)
+        solve_vlm(rectangular(n_span=6, tail=True), alpha=np.radians(20.0), H=0.5)
 
 
 def test_deflected_flap_that_reaches_the_ground_is_refused():
@@ -115,10 +115,10 @@ def test_deflected_flap_that_reaches_the_ground_is_refused():
     edge by 0.3 sin 40 = 0.19 c, so at H = 0.05 c it is refused, undeflected it is not."""
     flap = ControlSurface("flap", 0.3, 0.0, 0.0, 3.0)
     g = rectangular(n_span=6, controls=(flap,))
-    assert np.isfinite(solve_vlm(g, alpha=0.0, height=0.05).CL)
+    assert np.isfinite(solve_vlm(g, alpha=0.0, H=0.05).CL)
     with pytest.raises(GeometryError, match=r"control 'flap' \(deflected 40 deg\) point .* "
                                             r"or the deflection"):
-        solve_vlm(g, alpha=0.0, height=0.05, control_deflections={"flap": np.radians(40.0)})
+        solve_vlm(g, alpha=0.0, H=0.05, control_deflections={"flap": np.radians(40.0)})
 
 
 def test_ground_check_follows_the_deflections_actually_solved():
@@ -126,14 +126,14 @@ def test_ground_check_follows_the_deflections_actually_solved():
     the ground, and one assembled with it down-but-clear must check the default again."""
     flap = ControlSurface("flap", 0.3, 0.0, 0.0, 3.0)
     g = rectangular(n_span=6, controls=(flap,))
-    system = assemble_vlm(g, alpha=0.0, height=0.05, control_deflections={"flap": -0.5})
+    system = assemble_vlm(g, alpha=0.0, H=0.05, control_deflections={"flap": -0.5})
     assert np.isfinite(solve_assembled(system, control_deflections={"flap": -0.5}).CL)
     assert np.isfinite(solve_assembled(system).CL)  # default 0: clear of the ground
     with pytest.raises(GeometryError, match="control 'flap'"):
         solve_assembled(system, control_deflections={"flap": np.radians(40.0)})
     g_down = rectangular(n_span=6, controls=(ControlSurface("flap", 0.3, np.radians(40.0), 0.0,
                                                             3.0),))
-    system = assemble_vlm(g_down, alpha=0.0, height=0.05, control_deflections={"flap": 0.0})
+    system = assemble_vlm(g_down, alpha=0.0, H=0.05, control_deflections={"flap": 0.0})
     with pytest.raises(GeometryError, match="control 'flap'"):
         solve_assembled(system)  # the geometry's own 40 deg reaches the ground
 
@@ -141,13 +141,13 @@ def test_ground_check_follows_the_deflections_actually_solved():
 def test_bad_inputs_are_input_errors():
     g = rectangular(n_span=4)
     with pytest.raises(InputError, match="alpha must be finite"):
-        solve_vlm(g, alpha=float("nan"), height=1.0)
+        solve_vlm(g, alpha=float("nan"), H=1.0)
     with pytest.raises(InputError, match="height H = -1.0 m must be finite and > 0"):
-        solve_vlm(g, alpha=0.1, height=-1.0)
+        solve_vlm(g, alpha=0.1, H=-1.0)
     with pytest.raises(InputError, match="q_hat must be finite"):
-        solve_vlm(g, alpha=0.1, height=1.0, q_hat=float("inf"))
+        solve_vlm(g, alpha=0.1, H=1.0, q_hat=float("inf"))
     with pytest.raises(GeometryError, match="control 'flap' is not in the geometry"):
-        solve_vlm(g, alpha=0.1, height=1.0, control_deflections={"flap": 0.1})
+        solve_vlm(g, alpha=0.1, H=1.0, control_deflections={"flap": 0.1})
 
 
 def test_ground_effect_solution_converges_under_refinement():
@@ -155,10 +155,10 @@ def test_ground_effect_solution_converges_under_refinement():
     80, 4 chordwise) converges at first order like the free-air lattice (measured 1.00, 1.00),
     chordwise refinement (n_chord 2 .. 16, 40 spanwise) at second order (measured 2.4, 2.0)."""
     a = np.radians(4.0)
-    span = [solve_vlm(rectangular(n_span=n, span_spacing="uniform"), alpha=a, height=0.3).CL
+    span = [solve_vlm(rectangular(n_span=n, span_spacing="uniform"), alpha=a, H=0.3).CL
             for n in (10, 20, 40, 80)]
     chord = [solve_vlm(rectangular(n_chord=n, n_span=40, span_spacing="uniform"), alpha=a,
-                       height=0.3).CL for n in (2, 4, 8, 16)]
+                       H=0.3).CL for n in (2, 4, 8, 16)]
     for values, expected, tol in ((span, 1.0, 0.1), (chord, 2.0, 0.6)):
         d = np.abs(np.diff(values))
         np.testing.assert_allclose(np.log2(d[:-1] / d[1:]), expected, atol=tol)

@@ -32,8 +32,8 @@ def test_cambered_wing_tends_to_the_sections_zero_lift_angle():
     shift = {}
     for AR in (10.0, 20.0, 40.0):
         g = _cambered(AR, m)
-        r = solve_vlm(g, alpha=-2 * m, height=None)
-        cla = (solve_vlm(g, alpha=0.02 - 2 * m, height=None).CL - r.CL) / 0.02
+        r = solve_vlm(g, alpha=-2 * m, H=None)
+        cla = (solve_vlm(g, alpha=0.02 - 2 * m, H=None).CL - r.CL) / 0.02
         shift[AR] = -r.CL / cla  # alpha_L0 + 2 m
     assert abs(shift[40.0]) < 0.01 * m
     order = np.log2([shift[10.0] / shift[20.0], shift[20.0] / shift[40.0]])
@@ -45,18 +45,18 @@ def test_pitch_rate_equals_incidence_at_the_three_quarter_chord_for_a_slender_pl
     of an incidence q c / (2 V) (the 3/4-chord point's angle). At A = 40 the spanwise
     induction is alike in both cases: ratio 1 within 1 %."""
     g = rectangular(AR=40.0, n_span=80)
-    rq = solve_vlm(g, alpha=0.0, height=None, q_hat=0.02)
-    ra = solve_vlm(g, alpha=0.01, height=None)
+    rq = solve_vlm(g, alpha=0.0, H=None, q_hat=0.02)
+    ra = solve_vlm(g, alpha=0.01, H=None)
     assert rq.CL == pytest.approx(ra.CL, rel=0.01)
 
 
 def test_several_right_hand_sides_equal_separate_solves():
     g = rectangular(n_span=10, tail=True)
-    system = assemble_vlm(g, alpha=np.radians(4.0), height=0.8)
+    system = assemble_vlm(g, alpha=np.radians(4.0), H=0.8)
     many = solve_assembled_cases(system, [-0.05, 0.0, 0.07],
                                  control_deflections={"elevator": np.radians(3.0)})
     for sol, q in zip(many, [-0.05, 0.0, 0.07]):
-        one = solve_vlm(g, alpha=np.radians(4.0), height=0.8, q_hat=q,
+        one = solve_vlm(g, alpha=np.radians(4.0), H=0.8, q_hat=q,
                         control_deflections={"elevator": np.radians(3.0)})
         assert sol.CL == pytest.approx(one.CL, rel=1e-12)
         assert sol.Cm == pytest.approx(one.Cm, rel=1e-12)
@@ -95,7 +95,7 @@ def test_far_wake_downwash_equals_the_trefftz_plane_vortices():
                           n_chord=4, n_span=60, chord_spacing="uniform")
     g = _with_far_tail(AircraftGeometry((wing,), S_ref=base.S_ref, c_ref=1.0,
                                         b_ref=base.b_ref, x_cg=0.0), 200 * base.b_ref)
-    r = solve_vlm(g, alpha=0.0, height=None)
+    r = solve_vlm(g, alpha=0.0, H=None)
     lat = r.lattice
     on_wing = (lat.surface_index == 0) & (lat.next_index < 0)
     gs = np.bincount(lat.strip_index, weights=np.where(lat.surface_index == 0, r.Gamma, 0.0),
@@ -116,9 +116,9 @@ def test_far_wake_downwash_equals_the_trefftz_plane_vortices():
 def test_ground_reduces_the_downwash_at_the_tail():
     g = rectangular(n_span=12, tail=True)
     a = np.radians(5.0)
-    eps = [solve_vlm(g, alpha=a, height=h).tail_downwash_angle["tail"] /
-           solve_vlm(g, alpha=a, height=h).CL_surface["wing"] for h in (0.3, 0.6, 2.0)]
-    free = solve_vlm(g, alpha=a, height=None)
+    eps = [solve_vlm(g, alpha=a, H=h).tail_downwash_angle["tail"] /
+           solve_vlm(g, alpha=a, H=h).CL_surface["wing"] for h in (0.3, 0.6, 2.0)]
+    free = solve_vlm(g, alpha=a, H=None)
     eps_free = free.tail_downwash_angle["tail"] / free.CL_surface["wing"]
     assert eps[0] < eps[1] < eps[2] < eps_free
     assert eps_free > 0
@@ -138,15 +138,15 @@ def test_uniform_twist_and_incidence_equal_alpha_in_free_air():
     about that line; in free air a rigid rotation about any point equals alpha = 3 deg about the
     c.g. plus a translation, which changes no force: C_L equal to 1e-10."""
     d = np.radians(3.0)
-    ref = solve_vlm(_twisted(sweep=False), alpha=d, height=None).CL
+    ref = solve_vlm(_twisted(sweep=False), alpha=d, H=None).CL
     for g in (_twisted(twist=d, sweep=False), _twisted(incidence=d, sweep=False)):
-        assert solve_vlm(g, alpha=0.0, height=None).CL == pytest.approx(ref, rel=1e-10)
+        assert solve_vlm(g, alpha=0.0, H=None).CL == pytest.approx(ref, rel=1e-10)
 
 
 def test_spanwise_loading_integrates_to_the_lift():
     g = _twisted(twist=np.radians(2.0))
     for H in (None, 0.4):
-        r = solve_vlm(g, alpha=np.radians(4.0), height=H)
+        r = solve_vlm(g, alpha=np.radians(4.0), H=H)
         lat = r.lattice
         width = np.concatenate([lat.strip_width[::-1], lat.strip_width])  # both halves
         lift = np.sum(r.span_ccl["wing"] * width) * g.c_ref
@@ -169,15 +169,15 @@ def test_wake_core_smooths_a_tail_crossing_the_wing_wake():
     al = np.radians(np.linspace(-2.0, 8.0, 41))
     spike = {}
     for rc in (0.0, 0.05):
-        cm = np.array([solve_vlm(g, alpha=a, height=None, wake_core=rc).Cm_surface["tail"]
+        cm = np.array([solve_vlm(g, alpha=a, H=None, wake_core=rc).Cm_surface["tail"]
                        for a in al])
         d2 = np.abs(np.diff(cm, 2))
         spike[rc] = d2.max() / np.median(d2)
         if rc:
-            far = solve_vlm(g, alpha=al[0], height=None).Cm_surface["tail"]
+            far = solve_vlm(g, alpha=al[0], H=None).Cm_surface["tail"]
             assert cm[0] == pytest.approx(far, rel=0.01)
     assert spike[0.0] > 50 and spike[0.05] < 10
     alone = AircraftGeometry((wing,), S_ref=6.0, c_ref=1.0, b_ref=6.0, x_cg=0.25)
-    r0 = solve_vlm(alone, alpha=0.1, height=0.5)
-    r1 = solve_vlm(alone, alpha=0.1, height=0.5, wake_core=0.05)
+    r0 = solve_vlm(alone, alpha=0.1, H=0.5)
+    r1 = solve_vlm(alone, alpha=0.1, H=0.5, wake_core=0.05)
     assert (r0.CL, r0.CDi, r0.Cm) == (r1.CL, r1.CDi, r1.Cm)

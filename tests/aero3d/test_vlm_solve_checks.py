@@ -75,7 +75,7 @@ def test_real_lattices_are_far_from_the_singular_limit(path, z, growth_max):
 
     root = Path(__file__).resolve().parents[2]
     g = load_aircraft(None if path is None else root / path).geometry
-    system = S.assemble_vlm(g, alpha=math.radians(4.0), height=z * g.c_ref)
+    system = S.assemble_vlm(g, alpha=math.radians(4.0), H=z * g.c_ref)
     p = system.placed
     n = p.normals(system.checked_deflections)
     A = np.matmul(system.W_col, n[:, :, None])[:, :, 0]

@@ -43,7 +43,7 @@ def test_endplate_lattice_is_vertical_mirrored_and_meets_the_tip():
 def test_zero_normal_velocity_on_the_ground_with_endplates(H):
     """Endplates reaching towards the ground, alpha = 4 deg: the images cancel w on z = 0."""
     g = _wing_with_endplates()
-    system = assemble_vlm(g, alpha=np.radians(4.0), height=H)
+    system = assemble_vlm(g, alpha=np.radians(4.0), H=H)
     sol = solve_assembled(system)
     p = system.placed
     xs, ys = np.meshgrid(np.linspace(-2.0, 6.0, 17), np.linspace(-3.0, 3.0, 13))
@@ -57,8 +57,8 @@ def test_zero_normal_velocity_on_the_ground_with_endplates(H):
 
 def test_endplates_symmetric_solve_equals_both_halves():
     g = _wing_with_endplates()
-    half = solve_vlm(g, alpha=np.radians(3.0), height=0.4)
-    full = solve_vlm(g, alpha=np.radians(3.0), height=0.4, use_symmetry=False)
+    half = solve_vlm(g, alpha=np.radians(3.0), H=0.4)
+    full = solve_vlm(g, alpha=np.radians(3.0), H=0.4, use_symmetry=False)
     assert half.lattice.symmetric and not full.lattice.symmetric
     for k in ("CL", "Cm", "CDi"):
         assert getattr(half, k) == pytest.approx(getattr(full, k), rel=1e-9)
@@ -67,7 +67,7 @@ def test_endplates_symmetric_solve_equals_both_halves():
 def test_endplate_below_the_ground_is_refused():
     g = _wing_with_endplates(depth=0.3)
     with pytest.raises(GeometryError, match="'endplates'.*at or below the ground"):
-        solve_vlm(g, alpha=0.0, height=0.25)
+        solve_vlm(g, alpha=0.0, H=0.25)
 
 
 def test_centreline_fin_must_not_be_mirrored_and_carries_no_load():
@@ -78,9 +78,9 @@ def test_centreline_fin_must_not_be_mirrored_and_carries_no_load():
         LiftingSurface("fin", fin, n_chord=3, n_span=4)
     fin_s = LiftingSurface("fin", fin, symmetric=False, n_chord=3, n_span=4)
     g = AircraftGeometry((wing, fin_s), S_ref=6.0, c_ref=1.0, b_ref=6.0, x_cg=0.25)
-    r = solve_vlm(g, alpha=np.radians(4.0), height=0.5)
+    r = solve_vlm(g, alpha=np.radians(4.0), H=0.5)
     alone = solve_vlm(dataclasses.replace(g, surfaces=(wing,)), alpha=np.radians(4.0),
-                      height=0.5)
+                      H=0.5)
     on_fin = r.lattice.surface_index == 1
     assert np.abs(r.Gamma[on_fin]).max() < 1e-12
     assert r.CL == pytest.approx(alone.CL, rel=1e-9) and r.Cm == pytest.approx(alone.Cm,

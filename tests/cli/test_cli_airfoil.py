@@ -28,7 +28,7 @@ def test_airfoil_in_ground_effect_with_pivot_and_panels(run_cli, tmp_path):
     assert code == 0, err
     data = json.loads(out)
     assert data["height_over_chord"] == 0.2 and data["panels"] == 120
-    lib = solve_section(load_section("clarky"), np.radians(4.0), height_over_chord=0.2,
+    lib = solve_section(load_section("clarky"), np.radians(4.0), h_over_c=0.2,
                         pivot=0.5, n_panels=120)
     assert data["CL"][0] == pytest.approx(lib.CL[0], rel=1e-12)
     # The ram effect at this condition: more lift than in free air.
@@ -95,7 +95,7 @@ def test_airfoil_derivatives_match_the_library_and_equation_4(run_cli):
                              "--json")
     assert code == 0, err
     data = json.loads(out)
-    d = section_derivatives(load_section("clarky"), np.radians(3.0), height_over_chord=0.3,
+    d = section_derivatives(load_section("clarky"), np.radians(3.0), h_over_c=0.3,
                             n_panels=100, moment_reference=(0.1, 0.0))
     for key in ("CL_alpha", "CL_z", "Cm_alpha", "Cm_z", "HS"):
         assert data[key][0] == pytest.approx(getattr(d, key), rel=1e-12)

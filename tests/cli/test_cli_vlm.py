@@ -21,7 +21,7 @@ def test_vlm_json_keys_and_same_numbers_as_the_library(run_cli, paper_aircraft):
     for key in ("CL", "CD", "Cm", "CDi"):
         assert isinstance(data[key], float), key
     g = paper_aircraft.geometry
-    ref = solve_vlm(g, alpha=math.radians(6), height=1.0 * g.c_ref)
+    ref = solve_vlm(g, alpha=math.radians(6), H=1.0 * g.c_ref)
     assert data["CL"] == pytest.approx(ref.CL, rel=1e-12)
     assert data["Cm"] == pytest.approx(ref.Cm, rel=1e-12)
     assert data["CD"] == data["CDi"] == pytest.approx(ref.CDi, rel=1e-12)

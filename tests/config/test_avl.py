@@ -92,8 +92,8 @@ def test_avl_and_toml_of_the_same_aircraft_solve_alike(paper_aircraft, z):
     g = dataclasses.replace(g, surfaces=tuple(
         dataclasses.replace(s, split_at_hinge=False, incidence_rule="normals")
         for s in g.surfaces))
-    ref = solve_vlm(g, alpha=math.radians(7), height=H)
-    avl = solve_vlm(a.geometry, alpha=math.radians(7), height=H,
+    ref = solve_vlm(g, alpha=math.radians(7), H=H)
+    avl = solve_vlm(a.geometry, alpha=math.radians(7), H=H,
                     control_deflections={"flap": math.radians(20)})
     assert avl.lattice.n_panels == ref.lattice.n_panels
     for key in ("CL", "Cm", "CDi"):
@@ -167,14 +167,14 @@ def test_control_gain_scales_the_deflection_and_antisymmetric_controls_are_left_
     g1, _ = parse_avl(_avl(tmp_path, wing(1.0, 1.0)))
     g2, _ = parse_avl(_avl(tmp_path, wing(2.0, 1.0)))
     a = np.radians(2.0)
-    one = solve_vlm(g1, alpha=a, height=None, control_deflections={"flap": np.radians(6.0)})
-    two = solve_vlm(g2, alpha=a, height=None, control_deflections={"flap": np.radians(3.0)})
+    one = solve_vlm(g1, alpha=a, H=None, control_deflections={"flap": np.radians(6.0)})
+    two = solve_vlm(g2, alpha=a, H=None, control_deflections={"flap": np.radians(3.0)})
     assert two.CL == pytest.approx(one.CL, rel=1e-12) and two.Cm == pytest.approx(one.Cm,
                                                                                   rel=1e-12)
-    assert one.CL > solve_vlm(g1, alpha=a, height=None).CL + 0.1
+    assert one.CL > solve_vlm(g1, alpha=a, H=None).CL + 0.1
     with pytest.raises(GeometryError, match=r"gain 2 x deflection 50 deg turns its panels by "
                                             r"100 deg"):
-        solve_vlm(g2, alpha=a, height=None, control_deflections={"flap": np.radians(50.0)})
+        solve_vlm(g2, alpha=a, H=None, control_deflections={"flap": np.radians(50.0)})
     g3, info = parse_avl(_avl(tmp_path, wing(1.0, -1.0)))
     assert g3.wing.controls == () and info["ignored_controls"] == ["W.flap"]
 

@@ -178,8 +178,8 @@ def test_fin_and_endplates_tables(tmp_path):
     assert g.surfaces[2].vertical and not g.surfaces[2].symmetric
     base = load_aircraft(None).geometry
     a = np.radians(6.0)
-    with_plates = solve_vlm(g, alpha=a, height=5.0)
-    assert with_plates.CL > solve_vlm(base, alpha=a, height=5.0).CL * 1.01
+    with_plates = solve_vlm(g, alpha=a, H=5.0)
+    assert with_plates.CL > solve_vlm(base, alpha=a, H=5.0).CL * 1.01
     p.write_text(text + "\n[endplates]\nheight_m = -1.0\n")
     with pytest.raises(ConfigError, match=r"\[endplates\] height_m = -1"):
         load_aircraft(p)

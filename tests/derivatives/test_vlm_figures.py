@@ -13,14 +13,14 @@ from groundeffect.report import figures_vlm as F
 @pytest.fixture(scope="module")
 def small_sweep(paper_aircraft):
     return sweep_alpha(paper_aircraft.geometry, alphas=np.radians([2.0, 6.0]),
-                       heights=[None, 1.0], with_hs=True)
+                       z=[None, 1.0], with_hs=True)
 
 
 def test_sweep_matches_single_solves(paper_aircraft, small_sweep):
     from groundeffect.aero3d import solve_vlm
 
     g = paper_aircraft.geometry
-    s = solve_vlm(g, alpha=math.radians(6.0), height=g.c_ref)
+    s = solve_vlm(g, alpha=math.radians(6.0), H=g.c_ref)
     assert small_sweep.CL[1, 1] == s.CL and small_sweep.Cm[1, 1] == s.Cm
     assert np.isnan(small_sweep.z[0]) and np.all(np.isnan(small_sweep.HS[0]))
     assert np.all(np.isfinite(small_sweep.HS[1]))
@@ -49,7 +49,7 @@ def test_hs_and_loading_and_table(small_sweep, paper_aircraft):
     from groundeffect.aero3d import solve_vlm
 
     g = paper_aircraft.geometry
-    sol = solve_vlm(g, alpha=0.1, height=None)
+    sol = solve_vlm(g, alpha=0.1, H=None)
     fig = F.plot_spanwise_loading({"free air": sol})
     line = fig.axes[0].get_lines()[0]
     assert np.allclose(line.get_ydata(), sol.span_ccl["wing"])

@@ -34,7 +34,7 @@ def test_central_differences_converge_at_second_order(paper_aircraft):
     """At z = 0.5, the most nonlinear height, halving the steps divides the change by 4 (order
     2), and the default steps' Richardson error estimate is below 1e-3 relative."""
     g = paper_aircraft.geometry
-    trim = solve_trim(g, CL_target=1.8, height=0.5 * g.c_ref)
+    trim = solve_trim(g, CL_target=1.8, H=0.5 * g.c_ref)
     sets = [derivatives_at(g, z=0.5, CL_0=1.8, profile_CD=0.05, trim=trim,
                            steps=Steps(alpha=ALPHA_STEP * f, z_rel=Z_STEP_REL * f,
                                        incidence=INCIDENCE_STEP * f)).set
@@ -49,7 +49,7 @@ def test_central_differences_converge_at_second_order(paper_aircraft):
 def test_default_cg_gives_static_margin_0_3_in_free_air(paper_aircraft):
     """The design rule of the shipped geometry: h_n - h = 0.3 at C_L0 = 1.8 in free air."""
     g = paper_aircraft.geometry
-    h_n = neutral_point(g, CL_0=1.8, height=None)
+    h_n = neutral_point(g, CL_0=1.8, H=None)
     mac, x_mac, _ = g.wing.mean_aerodynamic_chord()
     assert h_n - (g.x_cg - x_mac) / g.c_ref == pytest.approx(0.30, abs=2e-3)
 
@@ -58,7 +58,7 @@ def test_high_above_the_ground_the_height_derivatives_vanish(paper_aircraft):
     """H -> infinity: z-derivatives fall like 1/z^2 and the alpha derivatives reach free air."""
     g = paper_aircraft.geometry
     far = derivatives_at(g, z=100.0, CL_0=1.8, profile_CD=0.05)
-    free = solve_trim(g, CL_target=1.8, height=None)
+    free = solve_trim(g, CL_target=1.8, H=None)
     assert abs(far.set.CL_z) < 1e-5 and abs(far.set.Cm_z) < 1e-5 and abs(far.set.CD_z) < 1e-5
     assert far.trim.alpha == pytest.approx(free.alpha, abs=2e-4)
     assert far.static_margin == pytest.approx(0.30, abs=3e-3)
@@ -125,7 +125,7 @@ def test_hs_positive_above_CL_1_3_near_the_ground(paper_aircraft, vlm):
     Checked at z = 1 over C_L = 1.3 .. 2.1 with the elevator at its z = 1 trim setting."""
     z1 = [h for h in vlm.heights if h.z == 1.0][0]
     g = with_deflection(paper_aircraft.geometry, "elevator", z1.trim.deflection)
-    sw = sweep_alpha(g, alphas=np.radians([3.5, 8.5, 11.5]), heights=[1.0], with_hs=True)
+    sw = sweep_alpha(g, alphas=np.radians([3.5, 8.5, 11.5]), z=[1.0], with_hs=True)
     assert sw.CL[0, 0] < 1.35 and sw.CL[0, -1] > 2.0
     assert np.all(sw.HS[0] > 0)
     assert np.all(np.diff(sw.HS[0]) > 0)   # and more so at higher C_L
@@ -165,7 +165,7 @@ def test_tail_effectiveness_by_two_routes(paper_aircraft):
     ground effect (they differ by the tail's upwash on the wing and its motion relative to the
     wake); the wing-alone downwash gradient is positive and below the whole-aircraft one."""
     g = paper_aircraft.geometry
-    trim = solve_trim(g, CL_target=1.8, height=10 * g.c_ref)
+    trim = solve_trim(g, CL_target=1.8, H=10 * g.c_ref)
     a = derivatives_at(g, z=10.0, CL_0=1.8, profile_CD=0.05, trim=trim)
     w = derivatives_at(g, z=10.0, CL_0=1.8, profile_CD=0.05, trim=trim, alphadot="wing")
     assert w.Cm_it == pytest.approx(a.Cm_it, rel=0.05)
@@ -217,7 +217,7 @@ def test_pitch_damping_is_the_tails_lift_at_its_three_quarter_chord_times_its_ar
     g = paper_aircraft.geometry
     z10 = [h for h in vlm.heights if h.z == 10.0][0]
     a0, H, di = z10.trim.alpha, 10.0 * g.c_ref, math.radians(0.5)
-    tp, tm = (solve_vlm(with_incidence(z10.trim.geometry, 1, s * di), alpha=a0, height=H)
+    tp, tm = (solve_vlm(with_incidence(z10.trim.geometry, 1, s * di), alpha=a0, H=H)
               for s in (1.0, -1.0))
     at = (tp.CL_surface["tail"] - tm.CL_surface["tail"]) / (2 * di)
     tail = g.tails[0]

@@ -116,7 +116,7 @@ def compared(tmp_path_factory):
     out = {}
     for (name, (deck, alpha)), ref in zip(cases.items(), avl):
         g, info = parse_avl(deck)
-        ours = solve_vlm(g, alpha=math.radians(alpha), height=info["ground_height_m"])
+        ours = solve_vlm(g, alpha=math.radians(alpha), H=info["ground_height_m"])
         out[name] = (ours, ref, info)
     return out
 

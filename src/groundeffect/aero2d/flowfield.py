@@ -36,7 +36,7 @@ class FlowField:
     psi_body: float
     inside: np.ndarray
     alpha: float
-    height_over_chord: float | None
+    h_over_c: float | None
     x_section: np.ndarray
     z_section: np.ndarray
     name: str
@@ -84,8 +84,8 @@ def flow_field(solution: SectionSolution, index: int = 0, *, x_range=(-0.75, 1.7
         raise InputError(f"index {index} outside the {solution.alpha.size} solved conditions")
     if n_x < 2 or n_z < 2:
         raise InputError("the grid needs n_x, n_z >= 2")
-    ground = solution.height_over_chord is not None
-    h = float(solution.height_over_chord[index]) if ground else None
+    ground = solution.h_over_c is not None
+    h = float(solution.h_over_c[index]) if ground else None
     if z_range is None:
         z_range = (-h - 0.6, h + 0.6) if ground else (-0.7, 0.7)
     xs = np.linspace(*x_range, int(n_x))

@@ -43,7 +43,7 @@ class SectionSolution:
 
     name: str
     alpha: np.ndarray
-    height_over_chord: Optional[np.ndarray]
+    h_over_c: Optional[np.ndarray]
     pivot: float
     x_body: np.ndarray
     z_body: np.ndarray
@@ -64,14 +64,14 @@ class SectionSolution:
         """Nose-up moment coefficient about the section point (x/c, z/c) (section axes, moving
         with the section) ``(K,)``."""
         require_finite("moment reference", [x_over_c, z_over_c])
-        xr, zr = world_point(x_over_c, z_over_c, self.alpha, self.height_over_chord, self.pivot)
+        xr, zr = world_point(x_over_c, z_over_c, self.alpha, self.h_over_c, self.pivot)
         return pressure_forces(self.x, self.z, self.Cp, xr, zr)[2]
 
 
-def world_point(x_over_c, z_over_c, alpha, height_over_chord, pivot):
+def world_point(x_over_c, z_over_c, alpha, h_over_c, pivot):
     """World coordinates of section-axis points after rotation by alpha about the pivot."""
     alpha = np.asarray(alpha, float)
-    h = np.zeros_like(alpha) if height_over_chord is None else np.asarray(height_over_chord,
+    h = np.zeros_like(alpha) if h_over_c is None else np.asarray(h_over_c,
                                                                           float)
     c, s = np.cos(alpha)[..., None], np.sin(alpha)[..., None]
     dx = np.asarray(x_over_c, float) - pivot
@@ -83,18 +83,18 @@ def world_point(x_over_c, z_over_c, alpha, height_over_chord, pivot):
     return xw, zw
 
 
-def check_clearance(x_body, z_body, xw, zw, alpha, height_over_chord, name):
+def check_clearance(x_body, z_body, xw, zw, alpha, h_over_c, name):
     """Refuse a placement whose contour touches or goes below the ground (z <= 0)."""
     k, i = np.unravel_index(np.argmin(zw), zw.shape)
     if zw[k, i] <= 0.0:
         raise GeometryError(
             f"section {name!r} reaches the ground: its point x/c = {x_body[i]:.4f}, "
             f"z/c = {z_body[i]:.4f} is at z/c = {zw[k, i]:.4f} (clearance {zw[k, i]:.4f} c <= 0) "
-            f"at alpha = {np.degrees(alpha[k]):.2f} deg, h/c = {height_over_chord[k]:.4f}; "
+            f"at alpha = {np.degrees(alpha[k]):.2f} deg, h/c = {h_over_c[k]:.4f}; "
             "increase the height or reduce |alpha|")
 
 
-def solve_section(airfoil: Airfoil, alpha, *, height_over_chord=None, pivot: float = 0.25,
+def solve_section(airfoil: Airfoil, alpha, *, h_over_c=None, pivot: float = 0.25,
                   n_panels: int = DEFAULT_PANELS, repanel: bool = True) -> SectionSolution:
     """Solve the section at the angles ``alpha`` [rad] (scalar or 1-D) and height(s)
     ``height_over_chord`` (None: free air; scalar or 1-D broadcast with alpha).
@@ -116,9 +116,9 @@ def solve_section(airfoil: Airfoil, alpha, *, height_over_chord=None, pivot: flo
                             f"{af.trailing_edge_gap:.2e} c; the panel method needs a closed "
                             "contour: use airfoil.with_closed_trailing_edge() or repanel=True")
     xb, zb = af.x, af.z
-    if height_over_chord is None:
+    if h_over_c is None:
         return _solve_free(af.name, alpha, pivot, xb, zb)
-    h_in = as_finite_array("height_over_chord", np.atleast_1d(height_over_chord))
+    h_in = as_finite_array("h_over_c", np.atleast_1d(h_over_c))
     try:
         h = np.broadcast_to(h_in, alpha.shape).copy()
     except ValueError:
@@ -188,7 +188,7 @@ class SectionDerivatives:
     """
 
     alpha: float
-    height_over_chord: Optional[float]
+    h_over_c: Optional[float]
     moment_reference: tuple[float, float]
     CL: float
     Cm: float
@@ -199,11 +199,13 @@ class SectionDerivatives:
     HS: float
 
     def as_dict(self) -> dict:
-        return {k: getattr(self, k) for k in ("alpha", "height_over_chord", "CL", "Cm",
-                                              "CL_alpha", "CL_z", "Cm_alpha", "Cm_z", "HS")}
+        # JSON keys keep the CLI's names ("height_over_chord")
+        return {"height_over_chord" if k == "h_over_c" else k: getattr(self, k)
+                for k in ("alpha", "h_over_c", "CL", "Cm", "CL_alpha", "CL_z", "Cm_alpha",
+                          "Cm_z", "HS")}
 
 
-def section_derivatives(airfoil: Airfoil, alpha: float, *, height_over_chord=None,
+def section_derivatives(airfoil: Airfoil, alpha: float, *, h_over_c=None,
                         pivot: float = 0.25, n_panels: int = DEFAULT_PANELS,
                         moment_reference: tuple[float, float] = (0.25, 0.0),
                         d_alpha: float = 1e-3, dz_relative: float = 1e-3) -> SectionDerivatives:
@@ -215,7 +217,7 @@ def section_derivatives(airfoil: Airfoil, alpha: float, *, height_over_chord=Non
     require_finite("alpha", alpha)
     a0 = float(alpha)
     xr, zr = (float(v) for v in moment_reference)
-    if height_over_chord is None:
+    if h_over_c is None:
         sol = solve_section(airfoil, np.array([a0, a0 + d_alpha, a0 - d_alpha]), pivot=pivot,
                             n_panels=n_panels)
         Cm = sol.Cm_about(xr, zr)
@@ -223,11 +225,11 @@ def section_derivatives(airfoil: Airfoil, alpha: float, *, height_over_chord=Non
         Cm_a = (Cm[1] - Cm[2]) / (2 * d_alpha)
         return SectionDerivatives(a0, None, (xr, zr), float(sol.CL[0]), float(Cm[0]),
                                   float(CL_a), 0.0, float(Cm_a), 0.0, 0.0)
-    h0 = float(height_over_chord)
+    h0 = float(h_over_c)
     dz = dz_relative * h0
     alphas = np.array([a0, a0 + d_alpha, a0 - d_alpha, a0, a0])
     hs = np.array([h0, h0, h0, h0 + dz, h0 - dz])
-    sol = solve_section(airfoil, alphas, height_over_chord=hs, pivot=pivot, n_panels=n_panels)
+    sol = solve_section(airfoil, alphas, h_over_c=hs, pivot=pivot, n_panels=n_panels)
     Cm = sol.Cm_about(xr, zr)
     CL_a = (sol.CL[1] - sol.CL[2]) / (2 * d_alpha)
     Cm_a = (Cm[1] - Cm[2]) / (2 * d_alpha)

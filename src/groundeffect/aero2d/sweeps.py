@@ -23,7 +23,7 @@ class LiftCurve:
     """
 
     name: str
-    height_over_chord: Optional[float]
+    h_over_c: Optional[float]
     alpha: np.ndarray
     CL: np.ndarray
     Cm_c4: np.ndarray
@@ -33,17 +33,17 @@ class LiftCurve:
     moment_reference: tuple[float, float] = (0.25, 0.0)
 
 
-def lift_curves(airfoil: Airfoil, alpha, heights: Sequence[Optional[float]], *,
+def lift_curves(airfoil: Airfoil, alpha, h_over_c: Sequence[Optional[float]], *,
                 pivot: float = 0.25, n_panels: int = DEFAULT_PANELS,
                 moment_reference: tuple[float, float] = (0.25, 0.0)) -> list[LiftCurve]:
-    """One :class:`LiftCurve` per height in ``heights`` (h/c of the pivot; None for free air)
+    """One :class:`LiftCurve` per height in ``h_over_c`` (h/c of the pivot; None: free air)
     over the angles ``alpha`` [rad]. Conditions where the section would touch the ground are
     marked in ``touches`` and left NaN; every other alpha of a height is solved in one batch."""
     alpha = as_finite_array("alpha", np.atleast_1d(alpha))
     ref = tuple(float(v) for v in as_finite_array("moment_reference", moment_reference))
     af = airfoil.with_closed_trailing_edge().repanel(n_panels)
     curves = []
-    for h in heights:
+    for h in h_over_c:
         CL = np.full(alpha.shape, np.nan)
         Cm = np.full(alpha.shape, np.nan)
         CLc = np.full(alpha.shape, np.nan)
@@ -54,7 +54,7 @@ def lift_curves(airfoil: Airfoil, alpha, heights: Sequence[Optional[float]], *,
             _, zw = world_point(af.x, af.z, alpha, np.full(alpha.shape, float(h)), pivot)
             ok = zw.min(axis=1) > 0.0
         if np.any(ok):
-            s = solve_section(af, alpha[ok], height_over_chord=None if h is None else float(h),
+            s = solve_section(af, alpha[ok], h_over_c=None if h is None else float(h),
                               pivot=pivot, repanel=False)
             CL[ok], Cm[ok], CLc[ok] = s.CL, s.Cm_c4, s.CL_circulation
             Cmr[ok] = s.Cm_about(*ref)

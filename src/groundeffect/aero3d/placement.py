@@ -31,12 +31,12 @@ class PlacedLattice:
 
     ``cg`` (3,) the c.g. in the ground frame; ``rotation`` the body-to-ground rotation;
     ``offset`` (3,) the translation: p_ground = rotation @ (p - cg_body) + cg_body + offset.
-    ``height`` None means free air (no ground images, placement as if H were the body z).
+    ``H`` None means free air (no ground images, placement as if H were the body z).
     """
 
     lattice: Lattice
     alpha: float
-    height: float | None
+    H: float | None
     a: np.ndarray
     b: np.ndarray
     a_next: np.ndarray
@@ -59,7 +59,7 @@ class PlacedLattice:
 
 
 def place_lattice(geometry: AircraftGeometry, lattice: Lattice, *, alpha: float,
-                  height: float | None, deflections: np.ndarray) -> PlacedLattice:
+                  H: float | None, deflections: np.ndarray) -> PlacedLattice:
     """Rotate and place ``lattice``; with a ground, check every (deflected) panel corner and
     every surface reference point is above it, else :class:`GeometryError`."""
     if not np.isfinite(alpha):
@@ -67,31 +67,31 @@ def place_lattice(geometry: AircraftGeometry, lattice: Lattice, *, alpha: float,
     if abs(alpha) >= 0.5 * np.pi:
         raise InputError(f"alpha = {alpha:g} rad ({np.degrees(alpha):g} deg) is not below pi/2 "
                          "in magnitude; give a smaller angle, in radians to the library")
-    if height is not None:
-        if not np.isfinite(height) or height <= 0.0:
-            raise InputError(f"height H = {height} m must be finite and > 0 (None for free "
+    if H is not None:
+        if not np.isfinite(H) or H <= 0.0:
+            raise InputError(f"height H = {H} m must be finite and > 0 (None for free "
                              "air); give the height of the mean quarter-chord point above "
                              "the ground")
     R = rotation_y(alpha)
     cgb = np.array([geometry.x_cg, 0.0, geometry.z_cg])
     xr, zr = geometry.height_reference
     ref = R @ (np.array([xr, 0.0, zr]) - cgb) + cgb
-    offset = np.array([0.0, 0.0, (height - ref[2]) if height is not None else 0.0])
+    offset = np.array([0.0, 0.0, (H - ref[2]) if H is not None else 0.0])
     to_g = lambda p: (p - cgb) @ R.T + cgb + offset  # noqa: E731
     placed = PlacedLattice(
-        lattice=lattice, alpha=float(alpha), height=None if height is None else float(height),
+        lattice=lattice, alpha=float(alpha), H=None if H is None else float(H),
         a=to_g(lattice.a), b=to_g(lattice.b),
         a_next=to_g(lattice.a_next), b_next=to_g(lattice.b_next),
         collocation=to_g(lattice.collocation),
         normal_geometric=lattice.normal_geometric @ R.T,
         chord_direction=lattice.chord_direction @ R.T, cg=cgb + offset, rotation=R,
         offset=offset)
-    if height is not None:
-        _check_ground(geometry, lattice, to_g, deflections, alpha, height)
+    if H is not None:
+        _check_ground(geometry, lattice, to_g, deflections, alpha, H)
     return placed
 
 
-def _check_ground(geometry, lattice, to_g, deflections, alpha, height) -> None:
+def _check_ground(geometry, lattice, to_g, deflections, alpha, H) -> None:
     corners = to_g(lattice.deflected_corners(deflections))  # (N, 4, 3)
     delta = lattice.panel_deflection(deflections)
     zmin = corners[..., 2].min(axis=1)
@@ -108,10 +108,10 @@ def _check_ground(geometry, lattice, to_g, deflections, alpha, height) -> None:
         fix = "increase H or reduce alpha" + (" or the deflection" if deflected else "")
         raise GeometryError(f"surface {surf!r}: {what} (x, y, z) = ({p[0]:.3f}, {p[1]:.3f}, "
                             f"{p[2]:.3f}) m is at or below the ground at alpha = "
-                            f"{np.degrees(alpha):.2f} deg, H = {height:g} m; {fix}")
+                            f"{np.degrees(alpha):.2f} deg, H = {H:g} m; {fix}")
     for i, r in enumerate(refs):
         if r[2] <= 0.0:
             raise GeometryError(f"surface {lattice.surface_names[i]!r}: mean quarter-chord "
                                 f"point (x, y, z) = ({r[0]:.3f}, {r[1]:.3f}, {r[2]:.3f}) m is at "
                                 f"or below the ground at alpha = {np.degrees(alpha):.2f} deg, H "
-                                f"= {height:g} m; increase H or reduce alpha")
+                                f"= {H:g} m; increase H or reduce alpha")

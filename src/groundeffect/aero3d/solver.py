@@ -1,4 +1,4 @@
-"""Vortex-lattice solver in ground effect: ``solve_vlm(geometry, alpha=, height=) -> VLMSolution``.
+"""Vortex-lattice solver in ground effect: ``solve_vlm(geometry, alpha=, H=) -> VLMSolution``.
 
 Units inside: freestream speed V = 1 and density rho = 1, so circulations are Gamma / V [m] and
 forces are F / (rho V^2) [m^2]; coefficients divide by q S_ref = S_ref / 2.
@@ -59,7 +59,7 @@ class VLMSolution:
     whole span) and ``span_ccl[name]`` [-] (c c_l / c_ref per strip, from the Kutta–Joukowski
     forces). ``tail_downwash_angle[name]`` [rad]: downwash angle (positive down, relative to the
     freestream) at each tail's mean quarter-chord point, induced by the other surfaces and their
-    images. ``alpha`` [rad], ``height`` [m] (None: free air), ``q_hat`` [-],
+    images. ``alpha`` [rad], ``H`` [m] (None: free air), ``q_hat`` [-],
     ``control_deflections`` [rad] as solved.
     """
 
@@ -75,7 +75,7 @@ class VLMSolution:
     span_ccl: dict[str, np.ndarray]
     tail_downwash_angle: dict[str, float]
     alpha: float
-    height: float | None
+    H: float | None
     q_hat: float
     control_deflections: dict[str, float]
     lattice: Lattice = field(repr=False)
@@ -192,7 +192,7 @@ def trefftz_drag(te_a: np.ndarray, te_b: np.ndarray, gamma_strip: np.ndarray, *,
     return float(-0.5 * np.sum(gamma_strip * (-v * s[:, 2] + w * s[:, 1])))
 
 
-def assemble_vlm(geometry: AircraftGeometry, *, alpha: float, height: float | None,
+def assemble_vlm(geometry: AircraftGeometry, *, alpha: float, H: float | None,
                  control_deflections: Mapping[str, float] | None = None,
                  use_symmetry: bool = True, lattice: Lattice | None = None,
                  wake_core: float = 0.0) -> VLMSystem:
@@ -211,8 +211,8 @@ def assemble_vlm(geometry: AircraftGeometry, *, alpha: float, height: float | No
     if lattice is None:
         lattice = build_lattice(geometry, use_symmetry=use_symmetry)
     defl = lattice.deflection_vector(control_deflections)
-    placed = place_lattice(geometry, lattice, alpha=alpha, height=height, deflections=defl)
-    ground = height is not None
+    placed = place_lattice(geometry, lattice, alpha=alpha, H=H, deflections=defl)
+    ground = H is not None
     n = lattice.n_panels
     mid = lattice.force_points(placed.a, placed.b)
     refs = placed.to_ground(lattice.surface_reference)
@@ -248,7 +248,7 @@ def solve_assembled_cases(system: VLMSystem, q_hats: Sequence[float], *,
     defl = lat.deflection_vector(control_deflections)
     if not np.array_equal(defl, system.checked_deflections):
         # the ground check must see the deflected geometry actually solved
-        place_lattice(g, lat, alpha=placed.alpha, height=placed.height, deflections=defl)
+        place_lattice(g, lat, alpha=placed.alpha, H=placed.H, deflections=defl)
     normals = placed.normals(defl)
     onset = np.stack([onset_velocity(placed.collocation, placed.cg, q, g.c_ref) for q in qs])
     gammas = solve_circulation(system.W_col, normals, onset)  # (N, K)
@@ -262,17 +262,17 @@ def solve_assembled(system: VLMSystem, *, q_hat: float = 0.0,
     return solve_assembled_cases(system, [q_hat], control_deflections=control_deflections)[0]
 
 
-def solve_vlm(geometry: AircraftGeometry, *, alpha: float, height: float | None,
+def solve_vlm(geometry: AircraftGeometry, *, alpha: float, H: float | None,
               q_hat: float = 0.0, control_deflections: Mapping[str, float] | None = None,
               use_symmetry: bool = True, wake_core: float = 0.0) -> VLMSolution:
     """Solve the vortex lattice of ``geometry`` at ``alpha`` [rad] (geometry rotated nose-up
-    about the c.g.), ``height`` [m] of the height reference above the ground (None: free air),
+    about the c.g.), ``H`` [m] of the height reference above the ground (None: free air),
     pitch rate ``q_hat`` = q c_ref / V and control deflections [rad] by name (trailing edge
     down positive; they override the geometry's). ``use_symmetry`` halves the system when every
     surface is symmetric (False: solve both halves, for checks); ``wake_core`` [m]: see
     :func:`assemble_vlm`."""
     _check_q(q_hat)
-    system = assemble_vlm(geometry, alpha=alpha, height=height,
+    system = assemble_vlm(geometry, alpha=alpha, H=H,
                           control_deflections=control_deflections, use_symmetry=use_symmetry,
                           wake_core=wake_core)
     return solve_assembled(system, q_hat=q_hat, control_deflections=control_deflections)
@@ -316,5 +316,5 @@ def _post(system: VLMSystem, gamma: np.ndarray, q_hat: float,
         CL=float(k * F[:, 2].sum() / qS), CD=CDi, CDi=CDi,
         CD_near_field=float(k * F[:, 0].sum() / qS), Cm=float(k * M.sum() / (qS * g.c_ref)),
         CL_surface=CL_s, Cm_surface=Cm_s, Gamma=gamma, span_y=span_y, span_ccl=span_ccl,
-        tail_downwash_angle=eps, alpha=placed.alpha, height=placed.height, q_hat=float(q_hat),
+        tail_downwash_angle=eps, alpha=placed.alpha, H=placed.H, q_hat=float(q_hat),
         control_deflections=defl_map, lattice=lat)

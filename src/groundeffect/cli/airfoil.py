@@ -77,7 +77,7 @@ def airfoil_command(
     alpha_deg: Annotated[str, typer.Option(
         "--alpha-deg", help="Angle of attack [deg]: a value or start:stop:step.",
         show_default=False)],
-    height_over_chord: HeightOption = None,
+    h_over_c: HeightOption = None,
     pivot: PivotOption = 0.25,
     panels: PanelsOption = 160,
     derivatives: Annotated[bool, typer.Option(
@@ -96,16 +96,16 @@ def airfoil_command(
     from groundeffect.geometry.airfoil import load_section
 
     alphas = parse_alpha_deg(alpha_deg)
-    _check_common(alphas, height_over_chord, panels)
+    _check_common(alphas, h_over_c, panels)
     if not (math.isfinite(moment_ref) and -1.0 <= moment_ref <= 2.0):
         raise InputError(f"--moment-ref {moment_ref:g} must be an x/c between -1 and 2")
     af = load_section(section)
-    sol = solve_section(af, np.radians(alphas), height_over_chord=height_over_chord,
+    sol = solve_section(af, np.radians(alphas), h_over_c=h_over_c,
                         pivot=pivot, n_panels=panels)
     data = {
         "section": sol.name,
         "alpha_deg": alphas,
-        "height_over_chord": height_over_chord,
+        "height_over_chord": h_over_c,
         "pivot": pivot,
         "panels": sol.n_panels,
         "CL": sol.CL,
@@ -114,7 +114,7 @@ def airfoil_command(
         "CD_pressure": sol.CD_pressure,
     }
     if derivatives:
-        ds = [section_derivatives(af, a, height_over_chord=height_over_chord, pivot=pivot,
+        ds = [section_derivatives(af, a, h_over_c=h_over_c, pivot=pivot,
                                   n_panels=panels, moment_reference=(moment_ref, 0.0))
               for a in np.radians(alphas)]
         data["moment_reference_x_over_c"] = moment_ref
@@ -123,7 +123,7 @@ def airfoil_command(
     if json:
         emit_json(data)
         return
-    where = "free air" if height_over_chord is None else f"h/c = {height_over_chord:g}"
+    where = "free air" if h_over_c is None else f"h/c = {h_over_c:g}"
     typer.echo(f"{sol.name}, {where}, pivot x/c = {pivot:g}, {sol.n_panels} panels")
     head = f"{'alpha [deg]':>12} {'CL':>10} {'Cm_c4':>10} {'CL_circ':>10}"
     if derivatives:
@@ -150,7 +150,7 @@ def streamlines_command(
                                              show_default=False)],
     out: Annotated[Path, typer.Option("--out", help="Output image (.png, .svg or .pdf).",
                                       show_default=False)],
-    height_over_chord: HeightOption = None,
+    h_over_c: HeightOption = None,
     pivot: PivotOption = 0.25,
     panels: PanelsOption = 120,
 ) -> None:
@@ -163,18 +163,18 @@ def streamlines_command(
     from groundeffect.geometry.airfoil import load_section
     from groundeffect.report.figures_airfoil import plot_streamlines
 
-    _check_common(np.array([alpha_deg]), height_over_chord, panels)
+    _check_common(np.array([alpha_deg]), h_over_c, panels)
     if out.suffix.lower() not in (".png", ".svg", ".pdf"):
         raise InputError(f"--out {out}: the file must end in .png, .svg or .pdf")
-    if height_over_chord is not None and height_over_chord > MAX_STREAMLINE_HEIGHT:
-        raise InputError(f"--height-over-chord {height_over_chord:g}: the streamline figure "
+    if h_over_c is not None and h_over_c > MAX_STREAMLINE_HEIGHT:
+        raise InputError(f"--height-over-chord {h_over_c:g}: the streamline figure "
                          "shows the section down to the ground on one scale, so h/c must be at "
                          f"most {MAX_STREAMLINE_HEIGHT:g} (higher up the flow is nearly free "
                          "air: omit the option)")
     af = load_section(section)
-    sol = solve_section(af, np.radians(alpha_deg), height_over_chord=height_over_chord,
+    sol = solve_section(af, np.radians(alpha_deg), h_over_c=h_over_c,
                         pivot=pivot, n_panels=panels)
-    h = height_over_chord
+    h = h_over_c
     z_range = (-0.6, 0.8) if h is None else (-min(h + 0.4, 0.8), h + 0.6)
     field = flow_field(sol, 0, z_range=z_range, n_x=161, n_z=101)
     fig = plot_streamlines([field], n_cols=1)

@@ -78,7 +78,7 @@ def vlm_command(
                              ".avl file (opposite deflections left and right, e.g. an aileron); "
                              "it has no lift or pitching moment in symmetric flight and is left "
                              "out; deflect a symmetric control instead")
-    sol = solve_vlm(g, alpha=math.radians(alpha_deg), height=H, q_hat=q_hat,
+    sol = solve_vlm(g, alpha=math.radians(alpha_deg), H=H, q_hat=q_hat,
                     control_deflections=defl or None)
     data = {
         "CL": sol.CL, "CD": sol.CD, "Cm": sol.Cm, "CDi": sol.CDi,

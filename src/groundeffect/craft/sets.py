@@ -201,8 +201,8 @@ def _compute_vlm(aircraft, zs: list[float], cached: dict) -> dict[float, dict]:
         aircraft, zs, profile_CD=None, steps=Steps(), control=TRIM_CONTROL,
         alphadot="aircraft", guess=_guess_above(cached, max(zs), g.c_ref))
     solve_vlm = _solver()
-    sp = solve_vlm(free.geometry, alpha=free.alpha + ALPHA_STEP, height=None)
-    sm = solve_vlm(free.geometry, alpha=free.alpha - ALPHA_STEP, height=None)
+    sp = solve_vlm(free.geometry, alpha=free.alpha + ALPHA_STEP, H=None)
+    sm = solve_vlm(free.geometry, alpha=free.alpha - ALPHA_STEP, H=None)
     h_cg = results[0].h_cg if results else float("nan")
     free_rec = {"alpha_rad": float(free.alpha),
                 "elevator_rad": None if math.isnan(free.deflection) else float(free.deflection),

@@ -87,11 +87,11 @@ def trim_clearance(trim, c_ref: float, *, margin: float = CLEARANCE_MARGIN) -> C
     (reference chord ``c_ref`` [m]; ``margin`` a fraction of it)."""
     from groundeffect.aero3d.placement import place_lattice
 
-    if trim.height is None:
+    if trim.H is None:
         raise GeometryError("clearance needs a height; this trim point is in free air")
     lat = trim.solution.lattice
     defl = lat.deflection_vector(trim.solution.control_deflections)
-    placed = place_lattice(trim.geometry, lat, alpha=trim.alpha, height=trim.height,
+    placed = place_lattice(trim.geometry, lat, alpha=trim.alpha, H=trim.H,
                            deflections=defl)
     corners = placed.to_ground(lat.deflected_corners(defl))  # (N, 4, 3)
     flat = corners.reshape(-1, 3)
@@ -99,7 +99,7 @@ def trim_clearance(trim, c_ref: float, *, margin: float = CLEARANCE_MARGIN) -> C
     surface = lat.surface_names[lat.surface_index[k // corners.shape[1]]]
     p = flat[k]
     return Clearance(clearance_m=float(p[2]), point_m=(float(p[0]), float(p[1]), float(p[2])),
-                     surface=str(surface), height_m=float(trim.height), alpha=float(trim.alpha),
+                     surface=str(surface), height_m=float(trim.H), alpha=float(trim.alpha),
                      c_ref=float(c_ref), margin_m=float(margin * c_ref))
 
 

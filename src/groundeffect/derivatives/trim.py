@@ -69,7 +69,7 @@ def with_incidence(geometry: AircraftGeometry, index: int, delta: float) -> Airc
 class TrimPoint:
     """A trimmed flight condition.
 
-    ``height`` [m] (None = free air), ``alpha`` [rad], ``deflection`` [rad] of the trim control
+    ``H`` [m] (None = free air), ``alpha`` [rad], ``deflection`` [rad] of the trim control
     (NaN if trimmed in alpha alone), ``geometry``: the configuration with that deflection set,
     ``solution``: the vortex-lattice solution there (``control_deflections`` gives the
     deflection mapping to pass to the solver); ``CL``, ``CD``, ``CDi``, ``Cm`` [-];
@@ -78,7 +78,7 @@ class TrimPoint:
     ``system``: the assembled lattice at the trimmed alpha (reusable for q_hat cases).
     """
 
-    height: float | None
+    H: float | None
     alpha: float
     deflection: float
     control: str | None
@@ -122,12 +122,12 @@ def _secant(f, x0: float, slope: float | None, step: float, tol: float, max_iter
     raise SolverError(f"{what} not found in {max_iter} iterations (residual {r:.3g})")
 
 
-def solve_trim(geometry: AircraftGeometry, *, CL_target: float, height: float | None,
+def solve_trim(geometry: AircraftGeometry, *, CL_target: float, H: float | None,
                control: str | None = TRIM_CONTROL, alpha_guess: float = math.radians(5.0),
                deflection_guess: float = 0.0, jacobian_guess=None, tol: float = 1e-7,
                max_iter: int = 12) -> TrimPoint:
     """Trim ``geometry`` to ``CL_target`` (and C_m = 0 with ``control``, if the configuration
-    has it) at ``height`` [m] (None = free air). Raises SolverError if trim is not found,
+    has it) at ``H`` [m] (None = free air). Raises SolverError if trim is not found,
     GeometryError (from the solver) if the trimmed attitude puts a point at the ground.
 
     Nested secant iterations: outside on alpha for C_L, inside on the deflection for C_m = 0 at
@@ -143,11 +143,11 @@ def solve_trim(geometry: AircraftGeometry, *, CL_target: float, height: float | 
     counts = {"solves": 0, "assemblies": 0}
     slopes = list(np.ravel(jacobian_guess)[:2]) if jacobian_guess is not None else [None, None]
     state = {"deflection": float(deflection_guess), "system": None}
-    where = f"at H = {height} m" if height is not None else "in free air"
+    where = f"at H = {H} m" if H is not None else "in free air"
 
     def at_alpha(alpha: float):
         defl0 = {control: state["deflection"]} if use_control else None
-        system = assemble_vlm(geometry, alpha=alpha, height=height, control_deflections=defl0)
+        system = assemble_vlm(geometry, alpha=alpha, H=H, control_deflections=defl0)
         counts["assemblies"] += 1
 
         def cm_of(delta: float):
@@ -171,7 +171,7 @@ def solve_trim(geometry: AircraftGeometry, *, CL_target: float, height: float | 
         f"trim to C_L = {CL_target:g} {where}; lower C_L0 or check the geometry (flap and "
         "elevator deflections)")
     deflection = state["deflection"] if use_control else float("nan")
-    return TrimPoint(height=height, alpha=float(alpha), deflection=deflection,
+    return TrimPoint(H=H, alpha=float(alpha), deflection=deflection,
                      control=control if use_control else None,
                      geometry=with_deflection(geometry, control, deflection) if use_control
                      else geometry, solution=sol,

@@ -155,8 +155,8 @@ def _ground_pairs(geometry: AircraftGeometry, *, alpha: float, z: float,
     """Solutions either side of (alpha, z): in alpha at constant H, in z at constant alpha (step
     proportional to z)."""
     solve_vlm, c = _solver(), geometry.c_ref
-    in_alpha = _pair(lambda a: solve_vlm(geometry, alpha=a, height=z * c), alpha, steps.alpha)
-    in_z = _pair(lambda zz: solve_vlm(geometry, alpha=alpha, height=zz * c), z,
+    in_alpha = _pair(lambda a: solve_vlm(geometry, alpha=a, H=z * c), alpha, steps.alpha)
+    in_z = _pair(lambda zz: solve_vlm(geometry, alpha=alpha, H=zz * c), z,
                  steps.z_rel * z)
     return in_alpha, in_z
 
@@ -172,12 +172,12 @@ def derivatives_at(geometry: AircraftGeometry, *, z: float, CL_0: float, profile
     c = geometry.c_ref
     H = z * c
     if trim is None:
-        trim = solve_trim(geometry, CL_target=CL_0, height=H, control=control)
+        trim = solve_trim(geometry, CL_target=CL_0, H=H, control=control)
     from groundeffect.aero3d import assemble_vlm, solve_assembled_cases
 
     g, a0 = trim.geometry, trim.alpha
     in_alpha, in_z = _ground_pairs(g, alpha=a0, z=z, steps=steps)
-    system = trim.system if trim.system is not None else assemble_vlm(g, alpha=a0, height=H)
+    system = trim.system if trim.system is not None else assemble_vlm(g, alpha=a0, H=H)
     defl = trim.solution.control_deflections
     in_q = _Pair(*solve_assembled_cases(system, [steps.q_hat, -steps.q_hat],
                                         control_deflections=defl), steps.q_hat)
@@ -192,7 +192,7 @@ def derivatives_at(geometry: AircraftGeometry, *, z: float, CL_0: float, profile
     deps = Cm_it = arm = deps_rot = 0.0
     x_wing = quarter_chord_x(g.wing)
     def in_incidence(surface: int) -> _Pair:
-        return _pair(lambda i: solve_vlm(with_incidence(g, surface, i), alpha=a0, height=H),
+        return _pair(lambda i: solve_vlm(with_incidence(g, surface, i), alpha=a0, H=H),
                      0.0, steps.incidence)
 
     if g.tails and alphadot == "wing":
@@ -266,14 +266,14 @@ def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: floa
     g = _check_reference(aircraft)
     zs = [_check_height(zk) for zk in zs]
     CL_0 = aircraft.parameters.CL_0
-    free = solve_trim(g, CL_target=CL_0, height=None, control=control)
+    free = solve_trim(g, CL_target=CL_0, H=None, control=control)
     if profile_CD is None:
         profile_CD = _profile_drag(aircraft, free)
     results = []
     for zk in sorted(zs, reverse=True):
         start = results[-1].trim if results else (guess if guess is not None else free)
         try:
-            trim = solve_trim(g, CL_target=CL_0, height=zk * g.c_ref, control=control,
+            trim = solve_trim(g, CL_target=CL_0, H=zk * g.c_ref, control=control,
                               alpha_guess=start.alpha,
                               deflection_guess=0.0 if math.isnan(start.deflection)
                               else start.deflection, jacobian_guess=start.jacobian)
@@ -346,28 +346,28 @@ class AlphaSweep:
 
 
 def sweep_alpha(geometry: AircraftGeometry, *, alphas: Sequence[float],
-                heights: Sequence[float | None], with_hs: bool = False,
+                z: Sequence[float | None], with_hs: bool = False,
                 steps: Steps = Steps()) -> AlphaSweep:
-    """C_L, C_D, C_m (and HS) of ``geometry`` at each alpha [rad] and height z (None = free
-    air), controls as configured."""
+    """C_L, C_D, C_m (and HS) of ``geometry`` at each alpha [rad] and height ``z`` = H/c_bar
+    (None = free air), controls as configured."""
     from groundeffect.aero3d import assemble_vlm, solve_assembled
     from groundeffect.geometry.lattice import build_lattice
 
     lattice = build_lattice(geometry)  # the lattice depends on neither alpha nor H: build once
 
-    def solve_vlm(geometry, *, alpha, height):  # = aero3d.solve_vlm on the shared lattice
-        return solve_assembled(assemble_vlm(geometry, alpha=alpha, height=height,
+    def solve_vlm(geometry, *, alpha, H):  # = aero3d.solve_vlm on the shared lattice
+        return solve_assembled(assemble_vlm(geometry, alpha=alpha, H=H,
                                             lattice=lattice))
 
     a = np.asarray(alphas, dtype=float)
-    zs = np.array([np.nan if z is None else float(z) for z in heights])
+    zs = np.array([np.nan if zk is None else float(zk) for zk in z])
     shape = (zs.size, a.size)
     CL, CD, Cm, HS = (np.full(shape, np.nan) for _ in range(4))
     c = geometry.c_ref
     for i, z in enumerate(zs):
         H = None if np.isnan(z) else z * c
         for j, al in enumerate(a):
-            s = solve_vlm(geometry, alpha=float(al), height=H)
+            s = solve_vlm(geometry, alpha=float(al), H=H)
             CL[i, j], CD[i, j], Cm[i, j] = s.CL, s.CD, s.Cm
             if with_hs and H is not None:
                 in_alpha, in_z = _ground_pairs(geometry, alpha=float(al), z=float(z),
@@ -399,13 +399,13 @@ def compare_with_paper(result: VLMDerivatives, paper: DerivativeTable) -> dict[s
     return out
 
 
-def neutral_point(geometry: AircraftGeometry, *, CL_0: float, height: float | None = None,
+def neutral_point(geometry: AircraftGeometry, *, CL_0: float, H: float | None = None,
                   control: str | None = TRIM_CONTROL, steps: Steps = Steps()) -> float:
     """Stick-fixed neutral point h_n = h_cg - C_malpha / C_Lalpha [fraction of c_ref from the
-    wing's MAC leading edge] at the trim to ``CL_0`` at ``height`` [m] (None: free air)."""
+    wing's MAC leading edge] at the trim to ``CL_0`` at ``H`` [m] (None: free air)."""
     solve_vlm = _solver()
-    trim = solve_trim(geometry, CL_target=CL_0, height=height, control=control)
-    in_alpha = _pair(lambda a: solve_vlm(trim.geometry, alpha=a, height=height), trim.alpha,
+    trim = solve_trim(geometry, CL_target=CL_0, H=H, control=control)
+    in_alpha = _pair(lambda a: solve_vlm(trim.geometry, alpha=a, H=H), trim.alpha,
                      steps.alpha)
     mac, x_mac, _ = geometry.wing.mean_aerodynamic_chord()
     h_cg = (geometry.x_cg - x_mac) / geometry.c_ref
@@ -429,14 +429,14 @@ class VLMFigureData:
 
 
 def figure_data(aircraft, result: VLMDerivatives, *, paper: DerivativeTable | None,
-                heights: Sequence[float | None] = FIG4_HEIGHTS,
+                z: Sequence[float | None] = FIG4_HEIGHTS,
                 alphas_deg: Sequence[float] = FIG4_ALPHAS_DEG) -> VLMFigureData:
     """Compute what :func:`groundeffect.report.figures_vlm.vlm_figures` draws, for
     ``derivatives --plot`` and the report alike; ``paper``: Table A1 for the comparison."""
     g = _check_reference(aircraft)
     if result.free_air.control is not None:
         g = with_deflection(g, result.free_air.control, result.free_air.deflection)
-    sweep = sweep_alpha(g, alphas=np.radians(alphas_deg), heights=heights, with_hs=True)
+    sweep = sweep_alpha(g, alphas=np.radians(alphas_deg), z=z, with_hs=True)
     lowest = result.heights[-1]
     loading = {"free air, trimmed": result.free_air.solution,
                f"z = {lowest.z:g}, trimmed": lowest.trim.solution}

@@ -60,9 +60,9 @@ def section_grid(airfoil: Airfoil, alpha: np.ndarray, heights) -> SectionGrid:
     for i, hk in enumerate(h):
         for j, a in enumerate(alpha):
             try:
-                le = section_derivatives(airfoil, float(a), height_over_chord=float(hk),
+                le = section_derivatives(airfoil, float(a), h_over_c=float(hk),
                                          moment_reference=(0.0, 0.0))
-                c4 = section_derivatives(airfoil, float(a), height_over_chord=float(hk))
+                c4 = section_derivatives(airfoil, float(a), h_over_c=float(hk))
             except GeometryError:  # a step of the difference would touch the ground
                 continue
             out["CL"][i, j], out["CL_alpha"][i, j], out["CL_z"][i, j] = le.CL, le.CL_alpha, \
@@ -103,7 +103,7 @@ def _gain_spans(curves: tuple[LiftCurve, ...]) -> dict[float, tuple[float, float
     for c in curves[1:]:
         gain = np.isfinite(c.CL) & np.isfinite(free.CL) & (c.CL > free.CL)
         a = np.degrees(c.alpha)
-        spans[c.height_over_chord] = ((float(a[gain].min()), float(a[gain].max()))
+        spans[c.h_over_c] = ((float(a[gain].min()), float(a[gain].max()))
                                       if np.any(gain) else None)
     return spans
 
@@ -159,7 +159,7 @@ def stage_sections(inputs: ReportInputs, done: Mapping[str, StageOutput]
     fields = []
     for h in (None,) + tuple(sorted(opts.streamline_heights, reverse=True)):
         sol = solve_section(airfoil, np.radians([opts.streamline_alpha_deg]),
-                            height_over_chord=None if h is None else np.array([h]))
+                            h_over_c=None if h is None else np.array([h]))
         fields.append(flow_field(sol, 0, n_x=131, n_z=91))
     data = SectionResults(curves=curves, fields=tuple(fields),
                           derivatives=section_grid(airfoil, np.radians(alpha_deg),
@@ -168,7 +168,7 @@ def stage_sections(inputs: ReportInputs, done: Mapping[str, StageOutput]
     rows = []
     for c in curves:
         for a, CL, Cm, CLc, touch in zip(c.alpha, c.CL, c.Cm_c4, c.CL_circulation, c.touches):
-            rows.append({"height_over_chord": c.height_over_chord,
+            rows.append({"height_over_chord": c.h_over_c,
                          "alpha_deg": round(math.degrees(float(a)), 10), "CL": CL,
                          "Cm_c4": Cm, "CL_circulation": CLc, "touches_ground": bool(touch)})
     table = tables.records_table(
@@ -181,12 +181,12 @@ def stage_sections(inputs: ReportInputs, done: Mapping[str, StageOutput]
     claims = _claims(inputs, data)
     spans = _gain_spans(curves)
     low = curves[-1]
-    low_span = spans.get(low.height_over_chord)
+    low_span = spans.get(low.h_over_c)
     figures = figures_airfoil.report_figures(curves=curves, fields=tuple(fields),
                                              streamline_alpha_deg=opts.streamline_alpha_deg,
                                              claims=claims)
     return StageOutput(
         data=data, tables=(table,), claims=claims, figures=figures,
         summary=f"{curves[0].name} at {len(curves)} heights x {alpha_deg.size} angles, "
-                f"{len(fields)} flow fields; lift gain at h/c = {low.height_over_chord:g}: "
+                f"{len(fields)} flow fields; lift gain at h/c = {low.h_over_c:g}: "
                 + (f"{low_span[0]:g} to {low_span[1]:g} deg" if low_span else "none"))

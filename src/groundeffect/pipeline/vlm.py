@@ -55,7 +55,7 @@ def _induced_angle(result: VLMDerivatives) -> dict:
     """alpha_i = C_Di / C_L of the wing alone at the free-air trim alpha, at the table heights."""
     g = _wing_alone(result.free_air.geometry)
     zs = [h.z for h in result.heights]
-    sols = [solve_vlm(g, alpha=result.free_air.alpha, height=z * g.c_ref) for z in zs]
+    sols = [solve_vlm(g, alpha=result.free_air.alpha, H=z * g.c_ref) for z in zs]
     return {"z": zs, "alpha_i": [s.CD / s.CL for s in sols],
             "CL_alpha": float(result.heights[-1].set.CL_alpha)}
 
@@ -67,8 +67,8 @@ def _tail_effect(result: VLMDerivatives) -> dict:
     tail = g.tails[0].name
     alone = _wing_alone(g)
     z = (result.heights[0].z, result.heights[-1].z)
-    on = [solve_vlm(g, alpha=result.free_air.alpha, height=zk * g.c_ref) for zk in z]
-    off = [solve_vlm(alone, alpha=result.free_air.alpha, height=zk * g.c_ref) for zk in z]
+    on = [solve_vlm(g, alpha=result.free_air.alpha, H=zk * g.c_ref) for zk in z]
+    off = [solve_vlm(alone, alpha=result.free_air.alpha, H=zk * g.c_ref) for zk in z]
     return {"z": z, "downwash": tuple(float(s.tail_downwash_angle[tail]) for s in on),
             "tail_Cm": tuple(float(a.Cm - b.Cm) for a, b in zip(on, off)),
             "tail_CL": tuple(float(s.CL_surface[tail]) for s in on)}
@@ -93,7 +93,7 @@ def stage_vlm(inputs: ReportInputs, done: Mapping[str, StageOutput]) -> StageOut
     a0, a1, da = opts.vlm_alpha_deg
     paper = load_aircraft(None).derivatives
     fig_data = figure_data(aircraft, result, paper=paper if inputs.embedded_default else None,
-                           heights=heights, alphas_deg=np.arange(a0, a1 + 0.5 * da, da))
+                           z=heights, alphas_deg=np.arange(a0, a1 + 0.5 * da, da))
     data = VLMResults(derivatives=result, figures=fig_data, sweep_heights=heights)
     sweep = fig_data.sweep
 

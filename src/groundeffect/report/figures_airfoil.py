@@ -39,10 +39,10 @@ def plot_lift_moment_curves(curves: Sequence, *, title: str | None = None):
     for k, c in enumerate(curves):
         col = _COLORS[k % len(_COLORS)]
         a = np.degrees(c.alpha)
-        style = dict(color=col, lw=2.0 if c.height_over_chord is None else 1.5,
-                     ls="-" if c.height_over_chord is None else "-", marker="o", ms=3)
-        ax_l.plot(a, c.CL, label=_height_label(c.height_over_chord), **style)
-        ax_m.plot(a, c.Cm, label=_height_label(c.height_over_chord), **style)
+        style = dict(color=col, lw=2.0 if c.h_over_c is None else 1.5,
+                     ls="-" if c.h_over_c is None else "-", marker="o", ms=3)
+        ax_l.plot(a, c.CL, label=_height_label(c.h_over_c), **style)
+        ax_m.plot(a, c.Cm, label=_height_label(c.h_over_c), **style)
     name = curves[0].name if curves else ""
     ax_l.set_xlabel(r"angle of attack $\alpha$ [deg]")
     ax_l.set_ylabel(r"lift coefficient $C_L$ [-]")
@@ -81,7 +81,7 @@ def plot_streamlines(fields: Sequence, *, n_levels: int = 24, title: str | None 
     zmax_all = max(float(np.nanmax(f.z)) for f in fields)
     step = zmax_all / n_levels
     for ax, f in zip(axes.ravel(), fields):
-        ground = f.height_over_chord is not None
+        ground = f.h_over_c is not None
         psi = f.psi
         # Equal flux between neighbours, and the dividing streamline of the section.
         k_lo, k_hi = np.floor(np.nanmin(f.psi) / step), np.ceil(np.nanmax(f.psi) / step)
@@ -110,8 +110,8 @@ def plot_streamlines(fields: Sequence, *, n_levels: int = 24, title: str | None 
         ax.set_ylabel("z/c [-]")
         ax.set_xlabel("x/c [-]")
         ax.set_title(f"{f.name}, $\\alpha$ = {np.degrees(f.alpha):.1f}°, "
-                     f"{_height_label(f.height_over_chord)}", fontsize=10)
-    where = ("above the ground" if any(f.height_over_chord is not None for f in fields)
+                     f"{_height_label(f.h_over_c)}", fontsize=10)
+    where = ("above the ground" if any(f.h_over_c is not None for f in fields)
              else "in free air")
     fig.suptitle(title or f"Fig. 2 — streamlines around an airfoil {where}\n(equal flux "
                           "between lines; freestream from the left, parallel to the ground)",
@@ -127,8 +127,8 @@ def plot_cp_comparison(ground_solution, free_solution, *, index: int = 0,
     fig, ax = plt.subplots(figsize=(7.5, 4.8), constrained_layout=True)
     for sol, col, lab in ((free_solution, "black", "free air"),
                           (ground_solution, "tab:red",
-                           _height_label(None if ground_solution.height_over_chord is None else
-                                         float(ground_solution.height_over_chord[index])))):
+                           _height_label(None if ground_solution.h_over_c is None else
+                                         float(ground_solution.h_over_c[index])))):
         xb, Cp = sol.x_body, sol.Cp[index]
         i_le = int(np.argmin(xb))
         ax.plot(xb[: i_le + 1], -Cp[: i_le + 1], color=col, lw=1.6, label=f"{lab}, upper")
@@ -149,7 +149,7 @@ def report_figures(*, curves: Sequence, fields: Sequence, streamline_alpha_deg: 
                    claims: Sequence[Claim]) -> tuple[FigureOutput, ...]:
     """Figs. 2 and 3 of the report with their captions (free air first in both inputs)."""
     name = curves[0].name
-    heights = ", ".join(f"{f.height_over_chord:g}" for f in fields[1:])
+    heights = ", ".join(f"{f.h_over_c:g}" for f in fields[1:])
     return (
         FigureOutput(
             "fig02_streamlines", 2, "Streamlines around an airfoil at several heights above "
@@ -164,7 +164,7 @@ def report_figures(*, curves: Sequence, fields: Sequence, streamline_alpha_deg: 
             "fig03_section_lift_moment", 3, f"{name}: lift and pitching moment vs angle of "
             "attack and height", plot_lift_moment_curves(list(curves)),
             shows=f"C_L and C_m about the quarter chord of the {name} against alpha in free "
-                  "air and at h/c = " + ", ".join(f"{c.height_over_chord:g}"
+                  "air and at h/c = " + ", ".join(f"{c.h_over_c:g}"
                                                   for c in curves[1:]) + ".",
             checks="Fig. 3: " + verdicts(claims, ("ram_effect", "clarky_CLz_negative",
                                                   "clarky_unstable_above_CL_0p5",
