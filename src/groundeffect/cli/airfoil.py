@@ -57,14 +57,14 @@ def parse_alpha_deg(text: str) -> np.ndarray:
     return start + step * np.arange(n)
 
 
-def _check_common(alpha_deg: np.ndarray, height: Optional[float], panels: int) -> None:
+def _check_common(alpha_deg: np.ndarray, h_over_c: Optional[float], panels: int) -> None:
     import numpy as np
 
     if np.any(np.abs(alpha_deg) >= 90.0):
         raise InputError(f"--alpha-deg {alpha_deg[np.abs(alpha_deg) >= 90][0]:g} deg: |alpha| "
                          "must be below 90 deg")
-    if height is not None and not (math.isfinite(height) and height > 0):
-        raise InputError(f"--height-over-chord {height:g} must be finite and > 0 (pivot "
+    if h_over_c is not None and not (math.isfinite(h_over_c) and h_over_c > 0):
+        raise InputError(f"--height-over-chord {h_over_c:g} must be finite and > 0 (pivot "
                          "height above the ground in chords); omit it for free air")
     if panels < 8 or panels % 2 or panels > 2000:
         raise InputError(f"--panels {panels} must be an even integer between 8 and 2000, e.g. "
