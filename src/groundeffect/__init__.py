@@ -44,6 +44,8 @@ _LAZY = {
     "DerivativeTable": "groundeffect.derivatives.table",
     "P_unstable_below_z": "groundeffect.flare.root_locus",
     "designer_warnings": "groundeffect.craft.checks",
+    "load_sweep": "groundeffect.sweeps.spec",
+    "run_sweep": "groundeffect.sweeps.runner",
 }
 
 

@@ -56,6 +56,7 @@ def test_latin_hypercube_is_reproducible_and_stratified(tmp_path):
     ("sampling = \"sobol\"\n[parameters]\ntail_volume = [1.0]\n", "sampling"),
     ("outputs = [\"CL\"]\n[parameters]\ntail_volume = [1.0]\n", "outputs"),
     ("colour = 1\n[parameters]\ntail_volume = [1.0]\n", "unknown key"),
+    ("source = \"paper\"\n[parameters]\ntail_volume = [1.0]\n", "from its geometry"),
     ("", "missing [parameters]"),
 ])
 def test_bad_sweep_files_are_refused_with_the_reason(tmp_path, body, words):

@@ -1,4 +1,4 @@
-"""One sweep case: configuration -> vortex-lattice derivative table -> rows (one per height).
+"""One sweep case: configuration -> computed derivative table -> rows (one per height).
 
 A row holds the case's id, index and parameter values, the height ``z`` and the outputs asked
 for (:data:`groundeffect.sweeps.spec.OUTPUTS`):
@@ -72,18 +72,19 @@ def _touchdown_columns(table, parameters) -> dict[str, Any]:
 
 def case_rows(base_data: Mapping[str, Any], base_path: str, case_id: str, index: int,
               values: Mapping[str, float], heights: Sequence[float],
-              outputs: Sequence[str]) -> list[dict[str, Any]]:
-    """The rows of one case (module docstring). Never raises for a case's own failure: a
-    :class:`~groundeffect.errors.GroundEffectError` becomes a row with its message."""
-    from groundeffect.config.loader import parse_aircraft
+              outputs: Sequence[str], source: str = "vlm") -> list[dict[str, Any]]:
+    """The rows of one case (module docstring), through the Python front door
+    (:mod:`groundeffect.api`); ``source`` names the aerodynamics ("vlm", or another computed
+    source of :data:`groundeffect.derivatives.sources.SOURCES`). Never raises for a case's own
+    failure: a :class:`~groundeffect.errors.GroundEffectError` becomes a row with its message."""
+    from groundeffect import api
     from groundeffect.sweeps.parameters import apply_values
 
     head = _case_columns(case_id, index, values)
     try:
-        aircraft = parse_aircraft(apply_values(base_data, values), path=base_path)
-        from groundeffect.derivatives.vlm_table import build_derivative_table
-
-        table = build_derivative_table(aircraft, heights=list(heights))
+        aircraft = api.aircraft_from_dict(apply_values(base_data, values), name=base_path)
+        # no on-disk cache: a sweep's cases are computed once each, and its rows are its record
+        table = api.derivative_table(aircraft, list(heights), source=source, use_cache=False)
         params = aircraft.parameters
         common: dict[str, Any] = {}
         if "P_onset" in outputs:

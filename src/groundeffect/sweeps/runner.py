@@ -88,7 +88,7 @@ def fingerprint(spec: SweepSpec) -> str:
     from groundeffect import __version__
 
     text = json.dumps({"base": spec.base_data, "heights": list(spec.heights),
-                       "outputs": list(spec.outputs), "version": __version__,
+                       "outputs": list(spec.outputs), "version": __version__, "source": spec.source,
                        "parameters": [p.name for p in spec.parameters]},
                       sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
@@ -126,7 +126,7 @@ def _write_meta(folder: Path, spec: SweepSpec, **counts) -> None:
 
 def _args(spec: SweepSpec, case) -> tuple:
     return (spec.base_data, str(spec.base_path), case.case_id, case.index, dict(case.values),
-            tuple(spec.heights), tuple(spec.outputs))
+            tuple(spec.heights), tuple(spec.outputs), spec.source)
 
 
 def _run_case(args: tuple) -> list[dict[str, Any]]:

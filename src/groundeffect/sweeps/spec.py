@@ -9,6 +9,7 @@ A sweep file is TOML::
     seed = 1                       # lhs only: the sample is reproducible
     heights = [2.0, 1.0, 0.5]      # z = H / c_bar, at least 2 (a derivative table)
     outputs = ["HS", "derivatives", "modes", "P_onset"]   # and "touchdown"
+    source = "vlm"                 # the aerodynamics of every case (a computed source)
 
     [parameters]                   # each: a list of values, or {start, stop, num}
     aspect_ratio = [1.5, 2.0, 3.0]
@@ -43,7 +44,7 @@ DEFAULT_OUTPUTS = ("HS", "derivatives", "modes", "P_onset")
 #: Upper bounds that keep a sweep a sweep (a typo such as num = 1e6 is refused, not started).
 MAX_CASES = 100_000
 MAX_VALUES = 10_000
-_SWEEP_KEYS = {"base", "sampling", "samples", "seed", "heights", "outputs"}
+_SWEEP_KEYS = {"base", "sampling", "samples", "seed", "heights", "outputs", "source"}
 _PLOT_KEYS = {"x", "y", "z"}
 
 
@@ -89,6 +90,7 @@ class SweepSpec:
     samples: int = 0
     seed: int = 0
     plot: Mapping[str, Any] = field(default_factory=dict)
+    source: str = "vlm"
 
     def cases(self) -> tuple[Case, ...]:
         """Every case, in a deterministic order (grid: the last parameter varies fastest)."""
@@ -274,6 +276,14 @@ def load_sweep(path: str | Path) -> SweepSpec:
         raise ConfigError(f"{path}: [sweep] outputs must list some of {', '.join(OUTPUTS)}, got "
                           f"{outputs!r}")
 
+    from groundeffect.derivatives.sources import SOURCES
+
+    computed = [s for s in SOURCES if s != "paper"]
+    source = sweep.get("source", "vlm")
+    if source not in computed:
+        raise ConfigError(f"{path}: [sweep] source = {source!r}: a sweep computes every case's "
+                          f"derivatives from its geometry; use {' or '.join(computed)}")
+
     table = data.get("parameters")
     if not isinstance(table, dict) or not table:
         raise ConfigError(f"{path}: missing [parameters] table; give at least one, e.g. "
@@ -300,4 +310,4 @@ def load_sweep(path: str | Path) -> SweepSpec:
                           f"{list(zs)}")
     return SweepSpec(path=path, base_path=base_path, base_data=base_data, parameters=params,
                      heights=zs, outputs=tuple(dict.fromkeys(outputs)), sampling=sampling,
-                     samples=samples, seed=seed, plot=dict(plot))
+                     samples=samples, seed=seed, plot=dict(plot), source=source)
