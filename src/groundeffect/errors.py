@@ -24,5 +24,10 @@ class ConfigError(InputError):
     """A malformed configuration or data file; the message names file, key, value and fix."""
 
 
+class OutputError(InputError):
+    """An output path that cannot take the files (a system folder, a path under a file, no
+    permission, a full disk); nothing of the command's output is left behind."""
+
+
 class SolverError(GroundEffectError, RuntimeError):
     """A numerical procedure failed: singular system, trim not found, no touchdown."""

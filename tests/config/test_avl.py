@@ -111,11 +111,11 @@ def test_minimal_and_comments(tmp_path):
 
 
 @pytest.mark.parametrize("body, header, needle", [
-    (WING.replace("0 5 0 1 0", "0 5 0 -1 0"), None, "chord -1: a chord must be > 0"),
+    (WING.replace("0 5 0 1 0", "0 5 0 -1 0"), None, "SECTION Chord = -1 m is outside"),
     (WING.replace("YDUPLICATE\n0.0", "YDUPLICATE\n1.0"), None, "only duplication about y = 0"),
     (WING.replace("SECTION\n0 5 0 1 0\n", ""), None, "has 1 SECTION(s)"),
     (WING + "NACA\n23012\n", None, "only 4-digit"),
-    (WING + "AFILE\nmissing.dat\n", None, "AFILE 'missing.dat' not found"),
+    (WING + "AFILE\nmissing.dat\n", None, "AFILE 'missing.dat' is not a file"),
     (WING + "CONTROL\nslat 1 -0.2 0 0 0 1\n", None, "only trailing-edge controls"),
     (WING.replace("4 1.0 6 1.0", "4 1.0"), None, "give Nspan Sspace"),
     (WING, "0.3\n0 0 0\n10 1 10\n0.25 0 0\n", "Mach = 0.3"),
@@ -124,11 +124,11 @@ def test_minimal_and_comments(tmp_path):
     (WING, "0\n0.5 0 0\n10 1 10\n0.25 0 0\n", "iYsym = 0.5 must be 0 or 1"),
     (WING, "0\n0 1 0.5\n10 1 10\n0.25 0 0\n", "ground plane Zsym = 0.5"),
     (WING, "0\n0 0 0\n-10 1 10\n0.25 0 0\n", "Sref = -10 must be > 0"),
-    (WING, "0\n0 0 0\n10 1 ten\n0.25 0 0\n", "expected Sref Cref Bref"),
+    (WING, "0\n0 0 0\n10 1 ten\n0.25 0 0\n", "header Bref must be a number"),
     (WING.replace("4 1.0 6 1.0", "4.5 1.0 6 1.0"), None, "Nchord = 4.5 must be a whole"),
     (WING.replace("4 1.0 6 1.0", "4 1.0 6.5 1.0"), None, "Nspan = 6.5 must be a whole"),
-    (WING.replace("0 5 0 1 0", "0 5 0 1 95"), None, "Ainc + ANGLE = 95 deg must be between"),
-    (WING.replace("YDUPLICATE", "ANGLE\n-91\nYDUPLICATE"), None, "Ainc + ANGLE = -91 deg"),
+    (WING.replace("0 5 0 1 0", "0 5 0 1 95"), None, "SECTION Ainc = 95 deg is outside"),
+    (WING.replace("YDUPLICATE", "ANGLE\n-91\nYDUPLICATE"), None, "ANGLE dAinc = -91 deg is outside"),
     ("FOO\n", None, "expected SURFACE or BODY"),
     (WING + WING.replace("SURFACE\nW", "SURFACE\nT"), None, "lies inside"),
 ])

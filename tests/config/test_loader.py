@@ -42,7 +42,7 @@ def test_bad_toml(tmp_path):
 
 def test_non_finite_and_unknown_keys(tmp_path):
     base = default_config_path().read_text()
-    with pytest.raises(ConfigError, match="trim.CD_0' must be finite"):
+    with pytest.raises(ConfigError, match="trim.CD_0' must be a finite number"):
         load_aircraft(_write(tmp_path, base.replace("CD_0 = 0.", "CD_0 = nan #")))
     with pytest.raises(ConfigError, match=r"unknown key\(s\) wingloading"):
         load_aircraft(_write(tmp_path, base.replace("wing_loading_N_m2", "wingloading")))
@@ -52,5 +52,5 @@ def test_non_finite_and_unknown_keys(tmp_path):
 
 def test_negative_chord_refused(tmp_path):
     base = default_config_path().read_text()
-    with pytest.raises(ConfigError, match="c_bar_m' must be > 0, got -5"):
+    with pytest.raises(ConfigError, match=r"c_bar_m' = -5 m is outside \[1e-06, 100000\] m"):
         load_aircraft(_write(tmp_path, base.replace("c_bar_m = 5.0", "c_bar_m = -5.0")))

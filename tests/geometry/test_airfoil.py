@@ -149,7 +149,7 @@ def test_self_intersection_finder_on_a_figure_eight():
 def test_unknown_names_and_missing_files_are_input_errors(tmp_path):
     with pytest.raises(InputError, match="unknown section 'foo'"):
         load_section("foo")
-    with pytest.raises(InputError, match="does not exist"):
+    with pytest.raises(InputError, match="no such airfoil file"):
         load_section(str(tmp_path / "nope.dat"))
     with pytest.raises(InputError, match="reflexed"):
         load_section("naca23112")

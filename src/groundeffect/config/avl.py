@@ -48,8 +48,17 @@ import numpy as np
 from groundeffect.config.aircraft import Aircraft, AircraftParameters
 from groundeffect.config.geometry import camber_from_airfoil, check_surfaces_apart
 from groundeffect.errors import ConfigError, GeometryError, InputError
+from groundeffect.files import is_regular_file, read_text_file, show_path
+from groundeffect.limits import (ANGLE_DEG, AREA, CONTROL_GAIN, LENGTH, N_CHORD, N_SPAN,
+                                 POSITIVE_LENGTH, Bound)
+from groundeffect.validation import excerpt, parse_number
 from groundeffect.geometry.planform import (AircraftGeometry, CamberLine, ControlSurface,
                                             LiftingSurface, WingSection)
+
+#: SCALE factors: a scale of 1e300 would carry any length past every bound.
+_SCALE = Bound(-1e4, 1e4, why="a SCALE factor must be within +-1e4")
+#: AVL spacing parameters (Cspace, Sspace) lie in [-3, 3].
+_SPACE = Bound(-3.0, 3.0, why="AVL spacing parameters lie in [-3, 3]")
 
 _KEYWORDS = ("SURF", "SECT", "NACA", "AFIL", "AIRF", "CONT", "YDUP", "SCAL", "TRAN", "ANGL",
              "COMP", "INDE", "NOWA", "NOAL", "NOLO", "CLAF", "CDCL", "DESI", "BODY", "BFIL")
@@ -87,25 +96,51 @@ class _Lines:
         self.k += 1
         return item
 
-    def numbers(self, what: str, n_min: int, n_max: int | None = None) -> list[float]:
+    def numbers(self, what: str, n_min: int, n_max: int | None = None,
+                bounds: tuple[Bound | None, ...] = ()) -> list[float]:
+        """The numbers of the next line (at least ``n_min``), each read by the one number
+        parser; ``bounds[k]`` bounds the k-th."""
         lineno, line = self.next(what)
+        tokens = line.replace(",", " ").split()
+        if len(tokens) < n_min:
+            raise ConfigError(f"{show_path(self.path)}: line {lineno}: expected {what} ({n_min} "
+                              f"numbers), got {excerpt(line)}")
+        tokens = tokens[:n_max] if n_max else tokens
+        names = what.split()
+        vals = []
+        for k, tok in enumerate(tokens):
+            label = names[k + 1] if k + 1 < len(names) else f"value {k + 1}"
+            bound = bounds[k] if k < len(bounds) else None
+            vals.append(self.number(lineno, f"{names[0]} {label.strip('[]')}", tok, bound))
+        return vals
+
+    def number(self, lineno: int, label: str, token: str, bound: Bound | None = None) -> float:
+        """One number of line ``lineno`` through the one number parser."""
         try:
-            vals = [float(v) for v in line.replace(",", " ").split()]
-        except ValueError:
-            raise ConfigError(f"{self.path}: line {lineno}: expected {what} (numbers), got "
-                              f"{line!r}") from None
-        if len(vals) < n_min or any(not math.isfinite(v) for v in vals):
-            raise ConfigError(f"{self.path}: line {lineno}: expected {what} ({n_min} finite "
-                              f"numbers), got {line!r}")
-        return vals[:n_max] if n_max else vals
+            return float(parse_number(token, label, bound))
+        except InputError as exc:
+            raise ConfigError(f"{show_path(self.path)}: line {lineno}: {exc}") from None
 
 
 def _is_number(token: str) -> bool:
     try:
         float(token)
-    except ValueError:
+    except (ValueError, OverflowError):
         return False
     return True
+
+
+#: Longest surface or title name read [characters]: a name, not a data line.
+MAX_NAME_CHARS = 200
+
+
+def _name(path, lineno: int, text: str, what: str) -> str:
+    name = text.strip()
+    if len(name) > MAX_NAME_CHARS:
+        raise ConfigError(f"{show_path(path)}: line {lineno}: the {what} has {len(name)} "
+                          f"characters ({excerpt(name)}); give a name of at most "
+                          f"{MAX_NAME_CHARS}")
+    return name
 
 
 def _keyword(line: str) -> str | None:
@@ -116,11 +151,15 @@ def _keyword(line: str) -> str | None:
 def _inline_camber(path, lineno, coords: list[tuple[float, float]], name: str) -> CamberLine:
     """Mean line of inline airfoil coordinates (AVL ``AIRFOIL``): split at the leading edge
     (minimum x), interpolate both sides at common x/c and average."""
-    xy = np.array(coords, dtype=float)
+    xy = np.array(coords, dtype=float).reshape(-1, 2)
     if xy.shape[0] < 5:
         raise ConfigError(f"{path}: line {lineno}: AIRFOIL needs at least 5 coordinate lines")
     k = int(np.argmin(xy[:, 0]))
     x0, x1 = xy[k, 0], xy[:, 0].max()
+    if not x1 - x0 > 1e-9 * max(abs(x0), abs(x1), 1.0):
+        raise ConfigError(f"{path}: line {lineno}: AIRFOIL coordinates span no chord (x from "
+                          f"{x0:g} to {x1:g}); give the contour x z from trailing edge to "
+                          "trailing edge")
     xs = (xy[:, 0] - x0) / (x1 - x0)
     zs = (xy[:, 1] - xy[k, 1]) / (x1 - x0)
     up, lo = (xs[: k + 1][::-1], zs[: k + 1][::-1]), (xs[k:], zs[k:])
@@ -136,19 +175,18 @@ def _inline_camber(path, lineno, coords: list[tuple[float, float]], name: str) -
 
 
 def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
-    _, name = lines.next("the surface name")
-    vals = lines.numbers("Nchord Cspace [Nspan Sspace]", 2)
-    for label, v in zip(("Nchord", "Cspace", "Nspan"), vals[:3]):
-        if label != "Cspace" and v != int(v):
-            raise ConfigError(f"{lines.path}: surface {name.strip()!r}: {label} = {v:g} must be "
-                              "a whole number of panels")
+    ln_name, name = lines.next("the surface name")
+    name = _name(lines.path, ln_name, name, "surface name")
+    vals = lines.numbers("SURFACE Nchord Cspace [Nspan Sspace]", 2, 4,
+                         (N_CHORD, _SPACE, N_SPAN, _SPACE))
     surf = {"name": name.strip(), "n_chord": int(vals[0]), "chord_spacing": _spacing(vals[1]),
             "n_span": int(vals[2]) if len(vals) >= 4 else None,
             "span_spacing": _spacing(vals[3]) if len(vals) >= 4 else None,
             "ydup": None, "scale": (1.0, 1.0, 1.0), "translate": (0.0, 0.0, 0.0),
             "angle": 0.0, "sections": []}
     if surf["n_chord"] < 1:
-        raise ConfigError(f"{lines.path}: surface {name!r}: Nchord = {vals[0]:g} must be >= 1")
+        raise ConfigError(f"{lines.path}: surface {excerpt(name)}: Nchord = {vals[0]:g} must be "
+                          ">= 1")
     section = None
     while not lines.done():
         lineno, line = lines.peek()
@@ -157,16 +195,17 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
             break
         lines.next("a keyword")
         if kw is None:
-            raise ConfigError(f"{lines.path}: line {lineno}: {line!r} is not an AVL keyword "
-                              f"in surface {name!r}; check the file")
+            raise ConfigError(f"{show_path(lines.path)}: line {lineno}: {excerpt(line)} is not "
+                              f"an AVL keyword in surface {excerpt(name)}; check the file")
         if kw == "YDUP":
-            surf["ydup"] = lines.numbers("YDUPLICATE Ydupl", 1)[0]
+            surf["ydup"] = lines.numbers("YDUPLICATE Ydupl", 1, 1, (LENGTH,))[0]
         elif kw == "SCAL":
-            surf["scale"] = tuple(lines.numbers("SCALE Xscale Yscale Zscale", 3, 3))
+            surf["scale"] = tuple(lines.numbers("SCALE Xscale Yscale Zscale", 3, 3,
+                                                (_SCALE,) * 3))
         elif kw == "TRAN":
-            surf["translate"] = tuple(lines.numbers("TRANSLATE dX dY dZ", 3, 3))
+            surf["translate"] = tuple(lines.numbers("TRANSLATE dX dY dZ", 3, 3, (LENGTH,) * 3))
         elif kw == "ANGL":
-            surf["angle"] = lines.numbers("ANGLE dAinc", 1)[0]
+            surf["angle"] = lines.numbers("ANGLE dAinc", 1, 1, (ANGLE_DEG,))[0]
         elif kw in ("COMP", "INDE", "CLAF", "DESI"):
             lines.next(f"the value of {kw}")
         elif kw == "CDCL":
@@ -174,10 +213,9 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
         elif kw in ("NOWA", "NOAL", "NOLO"):
             pass
         elif kw == "SECT":
-            v = lines.numbers("SECTION Xle Yle Zle Chord Ainc [Nspan Sspace]", 5)
-            if len(v) >= 7 and v[5] != int(v[5]):
-                raise ConfigError(f"{lines.path}: line {lineno}: SECTION Nspan = {v[5]:g} must "
-                                  "be a whole number of strips")
+            v = lines.numbers("SECTION Xle Yle Zle Chord Ainc [Nspan Sspace]", 5, 7,
+                              (LENGTH, LENGTH, LENGTH, POSITIVE_LENGTH, ANGLE_DEG, N_SPAN,
+                               _SPACE))
             section = {"xyz": tuple(v[:3]), "chord": v[3], "ainc": v[4],
                        "n_span": int(v[5]) if len(v) >= 7 else None,
                        "camber": CamberLine.flat(), "controls": [], "line": lineno}
@@ -185,53 +223,54 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
         elif kw in ("NACA", "AFIL", "AIRF", "CONT"):
             if section is None:
                 raise ConfigError(f"{lines.path}: line {lineno}: {line.split()[0]} before the "
-                                  f"first SECTION of surface {name!r}; put it after a SECTION")
+                                  f"first SECTION of surface {excerpt(name)}; put it after a "
+                                  "SECTION")
             if kw == "NACA":
                 ln, digits = lines.next("NACA digits")
                 d = digits.split()[0]
                 if not (d.isdigit() and len(d) == 4):
-                    raise ConfigError(f"{lines.path}: line {ln}: NACA {digits!r}: only 4-digit "
+                    raise ConfigError(f"{lines.path}: line {ln}: NACA {excerpt(digits)}: only 4-digit "
                                       "sections are read; give e.g. 2412")
                 section["camber"] = _camber(lines.path, ln, f"NACA {d}", None)
             elif kw == "AFIL":
                 ln, fname = lines.next("the AFILE file name")
                 fname = fname.strip().strip('"')
                 target = base_dir / fname
-                if not target.is_file():
-                    raise ConfigError(f"{lines.path}: line {ln}: AFILE {fname!r} not found "
-                                      f"(looked for {target}); put the airfoil file beside the "
+                if not is_regular_file(target):
+                    raise ConfigError(f"{show_path(lines.path)}: line {ln}: AFILE "
+                                      f"{excerpt(fname)} is not a file (looked for "
+                                      f"{show_path(target)}); put the airfoil file beside the "
                                       ".avl file or fix the name")
                 section["camber"] = _camber(lines.path, ln, str(target), None)
             elif kw == "AIRF":
                 coords = []
                 while not lines.done() and _keyword(lines.peek()[1]) is None:
                     ln, cl = lines.peek()
-                    try:
-                        coords.append(tuple(float(t) for t in cl.split()[:2]))
-                    except ValueError:
+                    parts = cl.replace(",", " ").split()
+                    if not _is_number(parts[0]):
                         break
+                    if len(parts) < 2:
+                        raise ConfigError(f"{show_path(lines.path)}: line {ln}: AIRFOIL "
+                                          f"coordinates need two numbers 'x z', got "
+                                          f"{excerpt(cl)}")
+                    coords.append(tuple(lines.number(ln, f"AIRFOIL {c}", t, LENGTH)
+                                        for c, t in zip("xz", parts[:2])))
                     lines.next("airfoil coordinates")
                 section["camber"] = _inline_camber(lines.path, lineno, coords, f"{name} inline")
             else:
                 ln, cl = lines.next("CONTROL name gain Xhinge hx hy hz SgnDup")
                 parts = cl.split()
-                try:
-                    cname, gain, xh = parts[0], float(parts[1]), float(parts[2])
-                except (IndexError, ValueError):
-                    raise ConfigError(f"{lines.path}: line {ln}: CONTROL needs 'name gain "
-                                      f"Xhinge ...', got {cl!r}") from None
+                if len(parts) < 3:
+                    raise ConfigError(f"{show_path(lines.path)}: line {ln}: CONTROL needs 'name "
+                                      f"gain Xhinge ...', got {excerpt(cl)}")
+                cname = _name(lines.path, ln, parts[0], "control name")
+                gain = lines.number(ln, "CONTROL gain", parts[1], CONTROL_GAIN)
+                xh = lines.number(ln, "CONTROL Xhinge", parts[2])
                 if not 0.0 < xh < 1.0:
                     raise ConfigError(f"{lines.path}: line {ln}: control {cname!r} Xhinge = "
                                       f"{xh:g}: only trailing-edge controls with 0 < Xhinge < 1 "
                                       "are supported")
-                try:
-                    sgn = float(parts[6]) if len(parts) >= 7 else 1.0
-                except ValueError:
-                    raise ConfigError(f"{lines.path}: line {ln}: CONTROL SgnDup {parts[6]!r} "
-                                      "must be a number (1 or -1)") from None
-                if not (math.isfinite(gain) and math.isfinite(sgn)):
-                    raise ConfigError(f"{lines.path}: line {ln}: CONTROL {cname!r}: gain and "
-                                      "SgnDup must be finite")
+                sgn = lines.number(ln, "CONTROL SgnDup", parts[6]) if len(parts) >= 7 else 1.0
                 section["controls"].append((cname, gain, xh, sgn))
     return surf
 
@@ -339,24 +378,24 @@ def _build_surface(path: Path, s: dict, iysym: bool) -> LiftingSurface | None:
 def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
     """Parse an AVL file; return the geometry and a dict of the header values and notes."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8", errors="strict")
-    except FileNotFoundError:
-        raise ConfigError(f"{p}: no such AVL file; check the path") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"{p}: cannot read as text ({exc}); give an AVL geometry file") from None
+    text = read_text_file(p, what="AVL geometry file (.avl)")
     lines = _Lines(p, text)
-    _, title = lines.next("the title line")
-    mach = lines.numbers("Mach", 1)[0]
+    ln_title, title = lines.next("the title line")
+    title = _name(p, ln_title, title, "title")
+    mach = lines.numbers("Mach", 1, 1)[0]
     if mach != 0.0:
         raise ConfigError(f"{p}: Mach = {mach:g}: this vortex lattice is incompressible; set "
                           "Mach 0")
-    iysym, izsym, zsym = lines.numbers("iYsym iZsym Zsym", 3, 3)
-    sref, cref, bref = lines.numbers("Sref Cref Bref", 3, 3)
-    xref, yref, zref = lines.numbers("Xref Yref Zref", 3, 3)
+    iysym, izsym, zsym = lines.numbers("header iYsym iZsym Zsym", 3, 3, (None, None, LENGTH))
+    sref, cref, bref = lines.numbers("header Sref Cref Bref", 3, 3)
+    xref, yref, zref = lines.numbers("header Xref Yref Zref", 3, 3, (LENGTH,) * 3)
     for nm, v in (("Sref", sref), ("Cref", cref), ("Bref", bref)):
         if v <= 0:
             raise ConfigError(f"{p}: {nm} = {v:g} must be > 0; fix the header")
+        try:
+            parse_number(v, nm, AREA if nm == "Sref" else POSITIVE_LENGTH)
+        except InputError as exc:
+            raise ConfigError(f"{show_path(p)}: {exc}; fix the header") from None
     for nm, v in (("iYsym", iysym), ("iZsym", izsym)):
         if v not in (-1.0, 0.0, 1.0):
             raise ConfigError(f"{p}: {nm} = {v:g} must be 0 or 1 (AVL's -1, 0 or 1); fix the "
@@ -368,7 +407,7 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
                           "(free air) or 1 (ground plane)")
     cdp = 0.0
     if not lines.done() and _is_number(lines.peek()[1].split()[0]):
-        cdp = lines.numbers("CDp", 1)[0]
+        cdp = lines.numbers("header CDp", 1, 1)[0]
     raw_surfaces = []
     while not lines.done():
         lineno, line = lines.next("SURFACE or BODY")
@@ -379,7 +418,8 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
             while not lines.done() and _keyword(lines.peek()[1]) not in ("SURF", "BODY"):
                 lines.next("body data")
         else:
-            raise ConfigError(f"{p}: line {lineno}: expected SURFACE or BODY, got {line!r}")
+            raise ConfigError(f"{show_path(p)}: line {lineno}: expected SURFACE or BODY, got "
+                              f"{excerpt(line)}")
     surfaces, ignored, ignored_controls = [], [], []
     for s in raw_surfaces:
         built = _build_surface(p, s, int(iysym) == 1)

@@ -42,6 +42,10 @@ from typing import Any
 import numpy as np
 
 from groundeffect.errors import ConfigError, GeometryError, InputError
+from groundeffect.files import is_regular_file
+from groundeffect.limits import (ANGLE_DEG, AREA, H_CG, LENGTH, N_CHORD, N_SPAN,
+                                 POSITIVE_LENGTH, Bound)
+from groundeffect.validation import excerpt, parse_number
 from groundeffect.geometry.planform import (SPACINGS, AircraftGeometry, CamberLine,
                                             ControlSurface, LiftingSurface, WingSection)
 
@@ -62,32 +66,23 @@ def _where(path, key: str) -> str:
     return f"{path}: key '{key}'"
 
 
-def _num(path, key: str, value: Any, *, positive: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"{_where(path, key)} must be a number, got {value!r}; write e.g. "
-                          f"{key.rsplit('.', 1)[-1]} = 1.0")
-    v = float(value)
-    if not math.isfinite(v):
-        raise ConfigError(f"{_where(path, key)} must be finite, got {value!r}; give a number")
-    if positive and not v > 0:
-        raise ConfigError(f"{_where(path, key)} must be > 0, got {v:g}; fix the value")
-    return v
+def _num(path, key: str, value: Any, bound: Bound = LENGTH) -> float:
+    """A number of the file through the one number parser, refused with the file and key."""
+    try:
+        return float(parse_number(value, _where(path, key), bound))
+    except InputError as exc:
+        raise ConfigError(str(exc)) from None
 
 
 def _angle(path, key: str, value: Any) -> float:
     """An angle in degrees from the file, |angle| < 90, returned in radians."""
-    v = _num(path, key, value)
-    if not abs(v) < 90.0:
-        raise ConfigError(f"{_where(path, key)} = {v:g} deg must be between -90 and 90 deg (the "
-                          "lattice rotates panels and normals by it; a linear method means "
-                          "angles far below that); give it in degrees")
-    return math.radians(v)
+    return math.radians(_num(path, key, value, ANGLE_DEG))
 
 
-def _int(path, key: str, value: Any) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-        raise ConfigError(f"{_where(path, key)} must be a whole number >= 1, got {value!r}")
-    return int(value)
+def _int(path, key: str, value: Any, bound: Bound) -> int:
+    if isinstance(value, float):
+        raise ConfigError(f"{_where(path, key)} must be a whole number, got {value!r}")
+    return int(_num(path, key, value, bound))
 
 
 def _reject_unknown(path, where: str, table: dict, known) -> None:
@@ -106,12 +101,12 @@ def camber_from_airfoil(spec: str, *, base_dir: Path | None = None,
     target: str | Path = spec
     if base_dir is not None:
         candidate = Path(base_dir) / spec
-        if candidate.is_file():
+        if is_regular_file(candidate):
             target = candidate
     try:
         from groundeffect.geometry.airfoil import load_section
     except ModuleNotFoundError:
-        raise InputError(f"airfoil {spec!r} needs the section library "
+        raise InputError(f"airfoil {excerpt(spec)} needs the section library "
                          "(groundeffect.geometry.airfoil), which this build lacks; use "
                          "airfoil = \"flat\"") from None
     line = load_section(target).camber_line(n)
@@ -123,12 +118,12 @@ def camber_from_airfoil(spec: str, *, base_dir: Path | None = None,
 
 def _surface(path, name: str, table: Any, base_dir: Path | None) -> LiftingSurface:
     if not isinstance(table, dict):
-        raise ConfigError(f"{_where(path, name)} must be a table [{name}], got {table!r}")
+        raise ConfigError(f"{_where(path, name)} must be a table [{name}], got {excerpt(table)}")
     _reject_unknown(path, f"[{name}]", table, _SURFACE_KEYS)
     default_airfoil = table.get("airfoil", "flat")
     if not isinstance(default_airfoil, str):
         raise ConfigError(f"{_where(path, name + '.airfoil')} must be a string such as "
-                          f"\"NACA 2412\" or a file name, got {default_airfoil!r}")
+                          f"\"NACA 2412\" or a file name, got {excerpt(default_airfoil)}")
     dx = _num(path, f"{name}.x_m", table.get("x_m", 0.0))
     dz = _num(path, f"{name}.z_m", table.get("z_m", 0.0))
     secs = table.get("sections")
@@ -141,25 +136,22 @@ def _surface(path, name: str, table: Any, base_dir: Path | None) -> LiftingSurfa
         key = f"{name}.sections[{k}]"
         if not isinstance(s, dict):
             raise ConfigError(f"{_where(path, key)} must be a table {{ y_m = ..., chord_m = ..., "
-                              f"x_le_m = ... }}, got {s!r}")
+                              f"x_le_m = ... }}, got {excerpt(s)}")
         _reject_unknown(path, key, s, _SECTION_KEYS)
         for req in ("y_m", "chord_m", "x_le_m"):
             if req not in s:
                 raise ConfigError(f"{path}: missing key '{req}' in {key}; every section needs "
                                   "y_m, chord_m and x_le_m")
         y = _num(path, f"{key}.y_m", s["y_m"])
-        chord = _num(path, f"{key}.chord_m", s["chord_m"])
-        if chord <= 0:
-            raise ConfigError(f"{_where(path, key + '.chord_m')} = {chord:g} m: a chord must be "
-                              "> 0; give the section's chord in metres")
+        chord = _num(path, f"{key}.chord_m", s["chord_m"], POSITIVE_LENGTH)
         af = s.get("airfoil", default_airfoil)
         if not isinstance(af, str):
-            raise ConfigError(f"{_where(path, key + '.airfoil')} must be a string, got {af!r}")
+            raise ConfigError(f"{_where(path, key + '.airfoil')} must be a string, got {excerpt(af)}")
         if af not in cambers:
             try:
                 cambers[af] = camber_from_airfoil(af, base_dir=base_dir)
             except InputError as exc:
-                raise ConfigError(f"{path}: key '{key}.airfoil' = {af!r}: {exc}") from None
+                raise ConfigError(f"{path}: key '{key}.airfoil' = {excerpt(af)}: {exc}") from None
         sections.append(WingSection(
             y=y, chord=chord, x_le=dx + _num(path, f"{key}.x_le_m", s["x_le_m"]),
             z_le=dz + _num(path, f"{key}.z_le_m", s.get("z_le_m", 0.0)),
@@ -179,11 +171,13 @@ def _surface(path, name: str, table: Any, base_dir: Path | None) -> LiftingSurfa
     lattice = {}
     for key in ("n_chord", "n_span"):
         if key in table:
-            lattice[key] = _int(path, f"{name}.{key}", table[key])
+            lattice[key] = _int(path, f"{name}.{key}", table[key],
+                                N_CHORD if key == "n_chord" else N_SPAN)
     for key in ("chord_spacing", "span_spacing"):
         if key in table:
             if table[key] not in SPACINGS:
-                raise ConfigError(f"{_where(path, name + '.' + key)} = {table[key]!r} is unknown; "
+                raise ConfigError(f"{_where(path, name + '.' + key)} = {excerpt(table[key])} is "
+                                  "unknown; "
                                   f"use {' or '.join(repr(s) for s in SPACINGS)}")
             lattice[key] = table[key]
     try:
@@ -203,7 +197,7 @@ def _controls(path, name: str, table: dict, ys: list[float]) -> tuple[ControlSur
             flaps = [flaps]
         if not isinstance(flaps, list):
             raise ConfigError(f"{_where(path, name + '.flaps')} must be a list of tables "
-                              f"[[{name}.flaps]], got {flaps!r}")
+                              f"[[{name}.flaps]], got {excerpt(flaps)}")
         for k, f in enumerate(flaps):
             entries.append((f"{name}.flaps[{k}]", f, "flap" if len(flaps) == 1 else f"flap{k + 1}"))
     if "elevator" in table:
@@ -211,7 +205,7 @@ def _controls(path, name: str, table: dict, ys: list[float]) -> tuple[ControlSur
     out = []
     for key, c, default_name in entries:
         if not isinstance(c, dict):
-            raise ConfigError(f"{_where(path, key)} must be a table, got {c!r}")
+            raise ConfigError(f"{_where(path, key)} must be a table, got {excerpt(c)}")
         _reject_unknown(path, key, c, _CONTROL_KEYS)
         cname = c.get("name", default_name)
         if not isinstance(cname, str) or not cname:
@@ -219,7 +213,7 @@ def _controls(path, name: str, table: dict, ys: list[float]) -> tuple[ControlSur
         if "chord_fraction" not in c:
             raise ConfigError(f"{path}: missing key 'chord_fraction' in {key}; give the control "
                               "chord / local chord, e.g. 0.3")
-        cf = _num(path, f"{key}.chord_fraction", c["chord_fraction"])
+        cf = _num(path, f"{key}.chord_fraction", c["chord_fraction"], None)
         if not 0.0 < cf < 1.0:
             raise ConfigError(f"{_where(path, key + '.chord_fraction')} = {cf:g} must be in "
                               "(0, 1): it is the control's chord over the local chord, e.g. 0.3")
@@ -297,17 +291,17 @@ def parse_geometry(tables: dict, *, path: Path | str = "<config>") -> AircraftGe
         surfaces.append(_surface(path, "tail", tables["tail"], base_dir))
     ref = tables.get("geometry", {})
     if not isinstance(ref, dict):
-        raise ConfigError(f"{_where(path, 'geometry')} must be a table [geometry], got {ref!r}")
+        raise ConfigError(f"{_where(path, 'geometry')} must be a table [geometry], got {excerpt(ref)}")
     _reject_unknown(path, "[geometry]", ref, _REF_KEYS)
     mac, x_mac, _ = wing.mean_aerodynamic_chord()
-    S_ref = _num(path, "geometry.S_ref_m2", ref.get("S_ref_m2", wing.area()), positive=True)
-    c_ref = _num(path, "geometry.c_ref_m", ref.get("c_ref_m", mac), positive=True)
-    b_ref = _num(path, "geometry.b_ref_m", ref.get("b_ref_m", wing.span), positive=True)
+    S_ref = _num(path, "geometry.S_ref_m2", ref.get("S_ref_m2", wing.area()), AREA)
+    c_ref = _num(path, "geometry.c_ref_m", ref.get("c_ref_m", mac), POSITIVE_LENGTH)
+    b_ref = _num(path, "geometry.b_ref_m", ref.get("b_ref_m", wing.span), POSITIVE_LENGTH)
     if ("h_cg" in ref) == ("x_cg_m" in ref):
         raise ConfigError(f"{path}: [geometry] must give the c.g. by exactly one of 'h_cg' "
                           "(fraction of c_ref aft of the wing MAC leading edge) or 'x_cg_m'")
     if "h_cg" in ref:
-        x_cg = x_mac + _num(path, "geometry.h_cg", ref["h_cg"]) * c_ref
+        x_cg = x_mac + _num(path, "geometry.h_cg", ref["h_cg"], H_CG) * c_ref
     else:
         x_cg = _num(path, "geometry.x_cg_m", ref["x_cg_m"])
     z_cg = _num(path, "geometry.z_cg_m", ref.get("z_cg_m", 0.0))

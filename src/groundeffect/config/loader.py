@@ -50,6 +50,11 @@ from groundeffect.config.aircraft import Aircraft, AircraftParameters
 from groundeffect.conventions import G_STANDARD
 from groundeffect.derivatives.table import DERIVATIVE_NAMES, DerivativeTable
 from groundeffect.errors import ConfigError, InputError
+from groundeffect.files import read_text_file, show_path
+from groundeffect.limits import (ASPECT_RATIO, CD_TRIM, CL_TRIM, DENSITY, DERIVATIVE, GRAVITY,
+                                 L_Y, POSITIVE_LENGTH, STATIC_MARGIN, TAIL_VOLUME, WING_LOADING,
+                                 Z, Bound)
+from groundeffect.validation import excerpt, parse_number
 
 DEFAULT_CONFIG_NAME = "paper_aircraft.toml"
 
@@ -58,6 +63,14 @@ _AIRCRAFT_KEYS = {
     "aspect_ratio": "aspect_ratio", "tail_volume": "tail_volume",
     "c_bar_over_i_y": "c_bar_over_i_y", "static_margin": "static_margin",
 }
+_AIRCRAFT_BOUNDS = {
+    "wing_loading_N_m2": WING_LOADING, "c_bar_m": POSITIVE_LENGTH, "aspect_ratio": ASPECT_RATIO,
+    "tail_volume": TAIL_VOLUME, "c_bar_over_i_y": L_Y, "static_margin": STATIC_MARGIN,
+}
+#: alpha_0 [deg] of a table row: the lattice takes |alpha| < 90 deg.
+_ALPHA0 = Bound(-90.0, 90.0, unit="deg", low_open=True, high_open=True,
+                why="|alpha_0| must be below 90 deg")
+_TABLE_BOUNDS = {"CL_0": CL_TRIM, "CD_0": CD_TRIM, "alpha_0_deg": _ALPHA0}
 _OWN_TABLES = {"aircraft", "trim", "atmosphere", "derivatives"}
 
 
@@ -70,17 +83,12 @@ def _where(path: Path | str, key: str) -> str:
     return f"{path}: key '{key}'"
 
 
-def _number(path, key: str, value: Any, *, positive: bool = False, allow_zero: bool = False) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"{_where(path, key)} must be a number, got {value!r}; write e.g. "
-                          f"{key} = 1.0")
-    v = float(value)
-    if not math.isfinite(v):
-        raise ConfigError(f"{_where(path, key)} must be finite, got {value!r}; give a number")
-    if positive and not (v > 0 or (allow_zero and v == 0)):
-        limit = ">= 0" if allow_zero else "> 0"
-        raise ConfigError(f"{_where(path, key)} must be {limit}, got {v:g}; fix the value")
-    return v
+def _number(path, key: str, value: Any, bound: Bound | None = None) -> float:
+    """A number of the file through the one number parser, refused with the file and key."""
+    try:
+        return float(parse_number(value, _where(path, key), bound))
+    except InputError as exc:
+        raise ConfigError(str(exc)) from None
 
 
 def _table(path, data: dict, name: str, *, required: bool) -> dict:
@@ -91,7 +99,7 @@ def _table(path, data: dict, name: str, *, required: bool) -> dict:
         return {}
     value = data[name]
     if not isinstance(value, dict):
-        raise ConfigError(f"{_where(path, name)} must be a table [{name}], got {value!r}")
+        raise ConfigError(f"{_where(path, name)} must be a table [{name}], got {excerpt(value)}")
     return value
 
 
@@ -121,16 +129,15 @@ def _parse_parameters(path, data: dict) -> AircraftParameters:
                 raise ConfigError(f"{_where(path, 'aircraft.name')} must be a string")
             kwargs["name"] = ac[key]
         else:
-            kwargs[attr] = _number(path, f"aircraft.{key}", ac[key], positive=True,
-                                   allow_zero=key in ("tail_volume", "static_margin"))
+            kwargs[attr] = _number(path, f"aircraft.{key}", ac[key], _AIRCRAFT_BOUNDS[key])
     for key in ("CL_0", "CD_0"):
         if key not in trim:
             raise ConfigError(f"{path}: missing key '{key}' in [trim]; add the trimmed "
                               "coefficient")
-        kwargs[key] = _number(path, f"trim.{key}", trim[key], positive=True)
+        kwargs[key] = _number(path, f"trim.{key}", trim[key], _TABLE_BOUNDS[key])
     kwargs["rho"] = _number(path, "atmosphere.density_kg_m3", atm.get("density_kg_m3", 1.225),
-                            positive=True)
-    kwargs["g"] = _number(path, "atmosphere.g_m_s2", atm.get("g_m_s2", G_STANDARD), positive=True)
+                            DENSITY)
+    kwargs["g"] = _number(path, "atmosphere.g_m_s2", atm.get("g_m_s2", G_STANDARD), GRAVITY)
     try:
         return AircraftParameters(**kwargs)
     except InputError as exc:
@@ -148,8 +155,8 @@ def _parse_derivatives(path, data: dict, params: AircraftParameters) -> Derivati
     z = der["z"]
     if not isinstance(z, list) or len(z) < 2:
         raise ConfigError(f"{_where(path, 'derivatives.z')} must be a list of at least 2 "
-                          f"heights, got {z!r}")
-    zs = [_number(path, f"derivatives.z[{k}]", v, positive=True) for k, v in enumerate(z)]
+                          f"heights, got {excerpt(z)}")
+    zs = [_number(path, f"derivatives.z[{k}]", v, Z) for k, v in enumerate(z)]
     columns: dict[str, np.ndarray] = {}
     for name in DERIVATIVE_NAMES + ("CL_0", "CD_0", "alpha_0_deg"):
         if name not in der:
@@ -163,8 +170,9 @@ def _parse_derivatives(path, data: dict, params: AircraftParameters) -> Derivati
         values = der[name]
         if not isinstance(values, list) or len(values) != len(zs):
             raise ConfigError(f"{_where(path, 'derivatives.' + name)} must be a list of "
-                              f"{len(zs)} numbers (one per height), got {values!r}")
-        arr = np.array([_number(path, f"derivatives.{name}[{k}]", v)
+                              f"{len(zs)} numbers (one per height), got {excerpt(values)}")
+        arr = np.array([_number(path, f"derivatives.{name}[{k}]", v,
+                                _TABLE_BOUNDS.get(name, DERIVATIVE))
                         for k, v in enumerate(values)])
         if name == "alpha_0_deg":
             columns["alpha_0"] = np.deg2rad(arr)
@@ -204,25 +212,19 @@ def parse_aircraft(data: dict, *, path: Path | str = "<config>") -> Aircraft:
 def load_aircraft(path: str | Path | None = None) -> Aircraft:
     """Load an aircraft configuration file; ``None`` gives the embedded paper aircraft."""
     p = default_config_path() if path is None else Path(path)
-    if p.is_dir():
-        raise ConfigError(f"{p}: is a directory; give a configuration file (.toml)")
     if p.suffix.lower() == ".avl":
         try:
             avl = importlib.import_module("groundeffect.config.avl")
         except ModuleNotFoundError:
-            raise ConfigError(f"{p}: AVL files are not supported by this build") from None
+            raise ConfigError(f"{show_path(p)}: AVL files are not supported by this build") \
+                from None
         return avl.load_avl_aircraft(p)
-    try:
-        text = p.read_bytes().decode("utf-8")
-    except FileNotFoundError:
-        raise ConfigError(f"{p}: no such configuration file; check the path") from None
-    except UnicodeDecodeError as exc:
-        raise ConfigError(f"{p}: not a UTF-8 text file ({exc.reason} at byte {exc.start}); "
-                          "give a TOML configuration file") from None
-    except OSError as exc:
-        raise ConfigError(f"{p}: cannot read ({exc.strerror}); check the path") from None
+    text = read_text_file(p, what="configuration file (.toml)")
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"{p}: not valid TOML ({exc}); fix the syntax") from None
+        raise ConfigError(f"{show_path(p)}: not valid TOML ({exc}); fix the syntax") from None
+    except ValueError as exc:  # e.g. an integer of over 4300 digits
+        raise ConfigError(f"{show_path(p)}: a value cannot be read ({excerpt(exc)}); give "
+                          "numbers of ordinary size") from None
     return parse_aircraft(data, path=p)

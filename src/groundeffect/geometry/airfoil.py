@@ -19,9 +19,21 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from groundeffect.errors import ConfigError, GeometryError, InputError
+from groundeffect.files import is_regular_file, read_text_file, show_path
+from groundeffect.limits import Bound
+from groundeffect.validation import excerpt, parse_number
 from groundeffect.geometry.naca import naca_thickness, parse_naca
 
 MIN_FILE_POINTS = 10
+#: Coordinates of a file (any unit: normalised to chord 1 after reading).
+COORDINATE = Bound(-1e5, 1e5, why="coordinates must be within +-1e5")
+#: Most points read from a file: the panel method re-panels every contour to at most 2000
+#: panels, so 20,000 points is ten times the finest surface it resolves.
+MAX_FILE_POINTS = 20_000
+#: Consecutive contour points closer than this (fraction of the chord) are one point: a point
+#: one ulp from its neighbour left the arc-length spline of :meth:`Airfoil.repanel` without a
+#: strictly increasing abscissa.
+NEAR_DUPLICATE = 1e-9
 MAX_TE_GAP = 0.02  # trailing-edge gap / chord above which a contour counts as open
 MIN_AREA = 1e-6  # enclosed area / chord^2 below which a contour has no thickness (NACA 0001: 7e-3)
 
@@ -121,7 +133,7 @@ class Airfoil:
         half = int(n_panels) // 2
         beta = 0.5 * (1.0 - np.cos(np.linspace(0.0, np.pi, half + 1)))
         ds = np.hypot(np.diff(self.x), np.diff(self.z))
-        keep = np.concatenate([[True], ds > 0])
+        keep = np.concatenate([[True], ds > NEAR_DUPLICATE])
         xs, zs = self.x[keep], self.z[keep]
         s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(xs), np.diff(zs)))])
         sx, sz = CubicSpline(s, xs), CubicSpline(s, zs)
@@ -182,12 +194,8 @@ def read_dat(path: str | Path) -> Airfoil:
     :class:`~groundeffect.errors.ConfigError` naming the file and line.
     """
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        raise ConfigError(f"cannot read airfoil file {path}: {exc.strerror}; check the path") \
-            from None
-    return parse_dat(text, source=str(path))
+    text = read_text_file(path, what="airfoil file (.dat)", errors="replace")
+    return parse_dat(text, source=show_path(path))
 
 
 def parse_dat(text: str, *, source: str = "<text>") -> Airfoil:
@@ -200,18 +208,25 @@ def parse_dat(text: str, *, source: str = "<text>") -> Airfoil:
         if not s:
             continue
         parts = s.replace(",", " ").split()
-        try:
-            vals = [float(p) for p in parts]
-        except ValueError:
+        if not all(_is_number(p) for p in parts):
             if name is None and not rows:
-                name = s
+                name = s[:200]
                 continue
-            raise ConfigError(f"airfoil file {source}, line {k}: {s!r} is not a pair of numbers; "
-                              "each coordinate line must read 'x z'") from None
-        if len(vals) != 2 or not all(np.isfinite(vals)):
-            raise ConfigError(f"airfoil file {source}, line {k}: {s!r} must hold two finite "
+            raise ConfigError(f"airfoil file {source}, line {k}: {excerpt(s)} is not a pair of "
+                              "numbers; each coordinate line must read 'x z'")
+        if len(parts) != 2:
+            raise ConfigError(f"airfoil file {source}, line {k}: {excerpt(s)} must hold two "
                               "numbers 'x z'")
+        try:
+            vals = [float(parse_number(p, f"coordinate {c}", COORDINATE))
+                    for c, p in zip("xz", parts)]
+        except InputError as exc:
+            raise ConfigError(f"airfoil file {source}, line {k}: {exc}") from None
         rows.append((k, vals))
+        if len(rows) > MAX_FILE_POINTS + 1:
+            raise ConfigError(f"airfoil file {source} has more than {MAX_FILE_POINTS} points "
+                              "(the panel method re-panels to at most 2000); give a coarser "
+                              "contour")
     if name is None:
         name = Path(source).stem
     if not rows:
@@ -235,10 +250,22 @@ def parse_dat(text: str, *, source: str = "<text>") -> Airfoil:
     if xy.shape[0] < MIN_FILE_POINTS:
         raise ConfigError(f"airfoil file {source} has {xy.shape[0]} points; at least "
                           f"{MIN_FILE_POINTS} are needed")
+    if xy.shape[0] > MAX_FILE_POINTS:
+        raise ConfigError(f"airfoil file {source} has {xy.shape[0]} points, more than "
+                          f"{MAX_FILE_POINTS} (the panel method re-panels to at most 2000); "
+                          "give a coarser contour")
     # Drop exact consecutive duplicates.
     keep = np.concatenate([[True], np.hypot(*np.diff(xy, axis=0).T) > 0])
     xy = xy[keep]
     return _normalised_contour(name, xy[:, 0], xy[:, 1], source)
+
+
+def _is_number(token: str) -> bool:
+    try:
+        float(token)
+    except (ValueError, OverflowError):
+        return False
+    return True
 
 
 def _normalised_contour(name: str, x: np.ndarray, z: np.ndarray, source: str) -> Airfoil:
@@ -255,6 +282,12 @@ def _normalised_contour(name: str, x: np.ndarray, z: np.ndarray, source: str) ->
     if abs(x_le) > 0.01 or abs(x_te - 1.0) > 0.01:  # not already in chord units: normalise
         x = (x - x_le) / chord
         z = (z - z_le) / chord
+    # Near-duplicate consecutive points (closer than NEAR_DUPLICATE chords) are one point.
+    keep = np.concatenate([[True], np.hypot(np.diff(x), np.diff(z)) > NEAR_DUPLICATE])
+    x, z = x[keep], z[keep]
+    if x.size < MIN_FILE_POINTS:
+        raise ConfigError(f"airfoil file {source} has {x.size} distinct points; at least "
+                          f"{MIN_FILE_POINTS} are needed")
     gap = float(np.hypot(x[0] - x[-1], z[0] - z[-1]))
     if gap > MAX_TE_GAP:
         raise ConfigError(f"airfoil file {source}: the contour is open (trailing-edge gap "
@@ -278,11 +311,19 @@ def _normalised_contour(name: str, x: np.ndarray, z: np.ndarray, source: str) ->
     return Airfoil(name, x, z)
 
 
+#: Candidate segment pairs tested at once by :func:`first_self_intersection` (bounds memory).
+_PAIR_CHUNK = 1 << 20
+
+
 def first_self_intersection(x: np.ndarray, z: np.ndarray):
-    """First pair of non-adjacent crossing segments of the polyline, or None.
+    """First pair (smallest i, then j) of non-adjacent crossing segments of the polyline, or
+    None.
 
     Returns ``(i, j, x_cross, z_cross)``; segment k joins points k and k+1. The closing segment
-    (last point to first) is included when the trailing edge is open.
+    (last point to first) is included when the trailing edge is open. Only pairs whose x
+    extents overlap are tested (segments sorted by their smallest x), a chunk of pairs at a
+    time: an airfoil has about two segments at each x, so the work grows as N log N and the
+    memory stays bounded for any N.
     """
     px, pz = np.asarray(x, float), np.asarray(z, float)
     if np.hypot(px[0] - px[-1], pz[0] - pz[-1]) > 0:
@@ -290,23 +331,44 @@ def first_self_intersection(x: np.ndarray, z: np.ndarray):
     ax, az, bx, bz = px[:-1], pz[:-1], px[1:], pz[1:]
     n = ax.size
     dx, dz = bx - ax, bz - az
-    # Solve a_i + s d_i = a_j + t d_j for all pairs.
-    den = dx[:, None] * dz[None, :] - dz[:, None] * dx[None, :]
-    rx = ax[None, :] - ax[:, None]
-    rz = az[None, :] - az[:, None]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s = (rx * dz[None, :] - rz * dx[None, :]) / den
-        t = (rx * dz[:, None] - rz * dx[:, None]) / den
-    ii, jj = np.triu_indices(n, k=2)
-    closing = (ii == 0) & (jj == n - 1)
+    xmin, xmax = np.minimum(ax, bx), np.maximum(ax, bx)
+    order = np.argsort(xmin, kind="stable")
+    xmin_s, xmax_s = xmin[order], xmax[order]
+    hi = np.searchsorted(xmin_s, xmax_s, side="right")  # partners: sorted k+1 .. hi-1
+    counts = np.maximum(hi - np.arange(n) - 1, 0)
     eps = 1e-12
-    ok = (np.abs(den[ii, jj]) > 0) & (s[ii, jj] > eps) & (s[ii, jj] < 1 - eps) \
-        & (t[ii, jj] > eps) & (t[ii, jj] < 1 - eps) & ~closing
-    if not np.any(ok):
+    best = None
+    start = 0
+    while start < n:
+        stop, total = start, 0
+        while stop < n and (total == 0 or total + counts[stop] <= _PAIR_CHUNK):
+            total += counts[stop]
+            stop += 1
+        if total:
+            kk = np.repeat(np.arange(start, stop), counts[start:stop])
+            offs = np.arange(total) - np.repeat(np.cumsum(counts[start:stop]) - counts[start:stop],
+                                                counts[start:stop])
+            mm = kk + 1 + offs
+            i, j = order[kk], order[mm]
+            i, j = np.minimum(i, j), np.maximum(i, j)
+            sel = (j - i >= 2) & ~((i == 0) & (j == n - 1))
+            i, j = i[sel], j[sel]
+            den = dx[i] * dz[j] - dz[i] * dx[j]
+            rx, rz = ax[j] - ax[i], az[j] - az[i]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                s = (rx * dz[j] - rz * dx[j]) / den
+                t = (rx * dz[i] - rz * dx[i]) / den
+            ok = (np.abs(den) > 0) & (s > eps) & (s < 1 - eps) & (t > eps) & (t < 1 - eps)
+            if np.any(ok):
+                key = i[ok].astype(np.int64) * n + j[ok]
+                k = int(np.argmin(key))
+                cand = (int(i[ok][k]), int(j[ok][k]), float(s[ok][k]))
+                if best is None or (cand[0], cand[1]) < (best[0], best[1]):
+                    best = cand
+        start = stop
+    if best is None:
         return None
-    k = int(np.flatnonzero(ok)[0])
-    i, j = int(ii[k]), int(jj[k])
-    sk = s[i, j]
+    i, j, sk = best
     return i, j, float(ax[i] + sk * dx[i]), float(az[i] + sk * dz[i])
 
 
@@ -336,9 +398,7 @@ def load_section(name_or_path: str) -> Airfoil:
     if key.startswith("naca") and key[4:].isdigit():
         return naca_airfoil(key[4:])
     p = Path(text)
-    if p.suffix.lower() == ".dat" or p.is_file():
-        if not p.is_file():
-            raise InputError(f"airfoil file {p} does not exist; check the path")
+    if p.suffix.lower() == ".dat" or is_regular_file(p):
         return read_dat(p)
-    raise InputError(f"unknown section {text!r}; use 'clarky', a NACA 4- or 5-digit name such as "
+    raise InputError(f"unknown section {excerpt(text)}; use 'clarky', a NACA 4- or 5-digit name such as "
                      "'naca2412' or 'naca23012', or a path to a .dat file")

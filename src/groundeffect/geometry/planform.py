@@ -9,14 +9,24 @@ rotated nose-up by alpha about the c.g. and placed so that the wing's mean quart
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from groundeffect.errors import GeometryError
-from groundeffect.validation import require_finite
+from groundeffect.errors import GeometryError, InputError
+from groundeffect.limits import (ANGLE_DEG, LENGTH, N_CHORD, N_SPAN,
+                                 POSITIVE_LENGTH)
+from groundeffect.validation import excerpt, parse_number, require_finite
 
 SPACINGS = ("cosine", "uniform")
+
+#: Narrowest spanwise segment between two sections, as a fraction of the surface's largest
+#: chord: below it no lattice strip fits (a wing tip 3e-19 m from its root left the lattice an
+#: empty segment list).
+MIN_SEGMENT_WIDTH = 1e-6
+#: ... and in metres: the lattice merges section and control breaks closer than 1e-12 m.
+MIN_SEGMENT_WIDTH_M = 1e-9
 
 
 @dataclass(frozen=True)
@@ -108,6 +118,13 @@ class WingSection:
         if self.chord <= 0:
             raise GeometryError(f"section at y = {self.y:g} m has chord {self.chord:g} m; a "
                                 "chord must be > 0")
+        try:
+            for n in ("y", "x_le", "z_le"):
+                parse_number(getattr(self, n), f"section {n}", LENGTH)
+            parse_number(self.chord, f"section at y = {self.y:g} m: chord", POSITIVE_LENGTH)
+            parse_number(math.degrees(self.twist), "section twist", ANGLE_DEG)
+        except InputError as exc:
+            raise GeometryError(str(exc)) from None
 
 
 @dataclass(frozen=True)
@@ -137,8 +154,20 @@ class LiftingSurface:
         if self.symmetric and ys[0] < -1e-12:
             raise GeometryError(f"surface {self.name!r} is symmetric: describe the right half "
                                 f"(y >= 0), got y = {ys[0]:g} m")
-        if self.n_chord < 1 or self.n_span < 1:
-            raise GeometryError(f"surface {self.name!r}: n_chord and n_span must be >= 1")
+        for key, bound in (("n_chord", N_CHORD), ("n_span", N_SPAN)):
+            try:
+                parse_number(getattr(self, key), f"surface {excerpt(self.name)}: {key}", bound)
+            except InputError as exc:
+                raise GeometryError(str(exc)) from None
+        widths = np.diff(ys)
+        chord = max(s.chord for s in self.sections)
+        if np.min(widths) < max(MIN_SEGMENT_WIDTH * chord, MIN_SEGMENT_WIDTH_M):
+            k = int(np.argmin(widths))
+            raise GeometryError(f"surface {excerpt(self.name)}: sections at y = {ys[k]:.6g} and "
+                                f"{ys[k + 1]:.6g} m are {widths[k]:.3g} m apart, less than "
+                                f"{MIN_SEGMENT_WIDTH:g} of the largest chord ({chord:.3g} m) or "
+                                f"{MIN_SEGMENT_WIDTH_M:g} m: "
+                                "no lattice strip fits; merge them or space them apart")
         for sp in (self.chord_spacing, self.span_spacing):
             if sp not in SPACINGS:
                 raise GeometryError(f"surface {self.name!r}: spacing {sp!r} unknown; use "
