@@ -94,4 +94,4 @@ T_MAX = Bound(0.0, 3600.0, unit="s", low_open=True, why="the run must end within
 FLARE_HEIGHT = Bound(0.0, 1000.0, unit="m", low_open=True, why="a flare height must be > 0 and "
                                                                 "at most 1000 m")
 #: Grid points of a root locus.
-LOCUS_POINTS = Bound(2, 5000, integer=True, why="2 to 5000 grid points")
+LOCUS_POINTS = Bound(2, 20000, integer=True, why="2 to 20000 grid points")

@@ -50,12 +50,12 @@ def test_airfoil_reads_a_dat_file_and_prints_a_table(run_cli, tmp_path):
 @pytest.mark.parametrize("args, fragment", [
     (("clarky", "--alpha-deg", "8", "--height-over-chord", "0.05"), "reaches the ground"),
     (("clarky", "--alpha-deg", "1:0:1"), "step must be nonzero"),
-    (("clarky", "--alpha-deg", "abc"), "not a number"),
+    (("clarky", "--alpha-deg", "abc"), "must be a number"),
     (("clarky", "--alpha-deg", "2", "--panels", "7"), "even integer"),
-    (("clarky", "--alpha-deg", "2", "--height-over-chord", "-1"), "must be finite and > 0"),
-    (("clarky", "--alpha-deg", "2", "--height-over-chord", "inf"), "inf must be finite"),
+    (("clarky", "--alpha-deg", "2", "--height-over-chord", "-1"), "--height-over-chord = -1 is outside"),
+    (("clarky", "--alpha-deg", "2", "--height-over-chord", "inf"), "--height-over-chord must be a finite number"),
     (("nosuchfoil", "--alpha-deg", "2"), "unknown section"),
-    (("missing.dat", "--alpha-deg", "2"), "does not exist"),
+    (("missing.dat", "--alpha-deg", "2"), "no such airfoil file"),
 ])
 def test_airfoil_bad_input_exits_2_with_one_line(run_cli, args, fragment):
     code, out, err = run_cli("airfoil", *args)

@@ -79,12 +79,12 @@ def test_user_config(run_cli, tmp_path):
 
 
 @pytest.mark.parametrize("args, needle", [
-    (("--gain", "-0.01"), "--gain must be >= 0"),
-    (("--Tv", "-2"), "--Tv must be >= 0"),
+    (("--gain", "-0.01"), "--gain = -0.01 rad/s^2/m is outside"),
+    (("--Tv", "-2"), "--Tv = -2 s is outside"),
     (("--gain", "nan"), "--gain must be a finite number"),
     (("--Tv", "inf"), "--Tv must be a finite number"),
-    (("--glide-deg", "0"), "--glide-deg must be > 0"),
-    (("--glide-deg", "-3"), "--glide-deg must be > 0"),
+    (("--glide-deg", "0"), "--glide-deg = "),
+    (("--glide-deg", "-3"), "--glide-deg = "),
     (("--glide-deg", "nan"), "--glide-deg must be a finite number"),
     (("--touchdown-height", "20"), "touchdown height 20 m is not below the flare entry height"),
     (("--touchdown-height", "nan"), "--touchdown-height must be a finite number"),

@@ -26,7 +26,7 @@ def test_derivatives_json_keys(run_cli):
 
 
 @pytest.mark.parametrize("args, needle", [
-    (("hs", "--CL-alpha", "nan", "--CL-z", "0", "--Cm-alpha", "-1", "--Cm-z", "0"), "CL_alpha must be finite"),
+    (("hs", "--CL-alpha", "nan", "--CL-z", "0", "--Cm-alpha", "-1", "--Cm-z", "0"), "--CL-alpha must be a finite number"),
     (("hs", "--CL-alpha", "abc"), "--CL-alpha"),
     (("hs", "--CL-alpha", "5"), "missing --CL-z"),
     (("hs", "--height", "20"), "outside the derivative table"),

@@ -106,7 +106,7 @@ def test_progress_sink_sees_every_stage_in_order(light_stages):
 
 
 @pytest.mark.parametrize("value, needle", [("1,x", "--heights"), ("5", "at least 2 heights"),
-                                           ("2,-1", "--heights contains -1")])
+                                           ("2,-1", "z = H/c_bar = -1 is outside")])
 def test_bad_heights_exit_2(run_cli, tmp_path, light_stages, value, needle):
     code, _, err = run_cli("report", "--heights", value, "--out", str(tmp_path / "r"))
     assert code == 2 and err.count("\n") == 1 and needle in err, err

@@ -89,17 +89,17 @@ def test_rootlocus_gain_json(run_cli):
 @pytest.mark.parametrize("args,needle", [
     (("modes", "--height", "0.2"), "outside the derivative table"),
     (("modes", "--height", "nan"), "finite"),
-    (("modes", "--height", "1", "--controller", "--gain", "-0.01"), "V_R = -0.01"),
+    (("modes", "--height", "1", "--controller", "--gain", "-0.01"), "--gain = -0.01 rad/s^2/m is outside [0, 10]"),
     (("modes", "--height", "1", "--controller"), "--gain"),
     (("modes", "--height", "1", "--variant", "printed"), "variant"),
     (("modes", "--height", "1", "--CD0", "-1"), "--CD0"),
-    (("rootlocus", "gain", "--height", "1", "--gain-max", "-1"), "V_R = -1"),
+    (("rootlocus", "gain", "--height", "1", "--gain-max", "-1"), "--gain-max = -1 rad/s^2/m is outside"),
     (("rootlocus", "gain", "--height", "20"), "outside"),
     (("rootlocus", "height", "--z-end", "0.1"), "outside"),
     (("modes",), "--height"),
-    (("modes", "--height", "1", "--controller", "--gain", "1e308"), "overflows"),
-    (("rootlocus", "height", "--points", "100000000"), "between 2 and 20000"),
-    (("rootlocus", "gain", "--height", "1", "--gain-max", "1e9"), "more --points"),
+    (("modes", "--height", "1", "--controller", "--gain", "1e308"), "--gain = 1e+308"),
+    (("rootlocus", "height", "--points", "100000000"), "--points = 1e+08 is outside [2, 20000]"),
+    (("rootlocus", "gain", "--height", "1", "--gain-max", "1e9"), "--gain-max = 1e+09"),
 ])
 def test_bad_input_one_line_exit_2(run_cli, args, needle):
     code, out, err = run_cli(*args)

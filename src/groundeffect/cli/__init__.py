@@ -7,6 +7,7 @@ Exit status: 0 on success, 2 for bad input (one line on stderr naming the value 
 from __future__ import annotations
 
 import sys
+import warnings
 from typing import Optional, Sequence
 
 import typer
@@ -58,8 +59,14 @@ from groundeffect.cli import airfoil as _airfoil  # noqa: E402,F401
 from groundeffect.cli import config as _config  # noqa: E402,F401
 
 
+#: Longest error line printed [characters]; messages quote short excerpts, this is the net.
+MAX_MESSAGE_CHARS = 600
+
+
 def _fail(message: str, code: int) -> None:
     line = " ".join(str(message).split())
+    if len(line) > MAX_MESSAGE_CHARS:
+        line = line[:MAX_MESSAGE_CHARS] + " ..."
     sys.stderr.write(f"groundeffect: error: {line}\n")
     sys.stderr.flush()
     raise SystemExit(code)
@@ -71,7 +78,17 @@ def main(argv: Optional[Sequence[str]] = None) -> None:
     debug = "--debug" in args
     args = [a for a in args if a != "--debug"]
     try:
-        code = app(args=args, prog_name="groundeffect", standalone_mode=False)
+        # numpy's RuntimeWarnings (overflow, invalid value) never reach stderr: a result they
+        # spoil is refused by the command's finiteness checks; --debug shows them.
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("default")
+            try:
+                code = app(args=args, prog_name="groundeffect", standalone_mode=False)
+            finally:
+                if debug:
+                    for w in caught:
+                        sys.stderr.write(warnings.formatwarning(w.message, w.category,
+                                                                w.filename, w.lineno))
     except GroundEffectError as exc:
         if debug:
             raise

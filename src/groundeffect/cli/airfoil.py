@@ -11,10 +11,14 @@ import numpy as np
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import JsonOption, emit_json
+from groundeffect.cli.common import JsonOption, emit_json, output_path, require_finite_results
 from groundeffect.errors import InputError
+from groundeffect.limits import ANGLE_DEG, H_OVER_C, X_OVER_C, Bound
+from groundeffect.validation import excerpt, parse_number
 
 MAX_ANGLES = 721
+#: Step of an --alpha-deg range [deg]: within +-180 (the span of the angles).
+STEP_DEG = Bound(-180.0, 180.0, unit="deg", why="a step within +-180 deg")
 
 SectionArg = Annotated[str, typer.Argument(
     help="Section: 'clarky', a NACA 4- or 5-digit name such as 'naca2412' or 'naca23012', or a "
@@ -30,36 +34,35 @@ PanelsOption = Annotated[int, typer.Option("--panels", help="Number of panels (e
 def parse_alpha_deg(text: str) -> np.ndarray:
     """``"4"`` or ``"start:stop:step"`` (stop included when on the grid) -> degrees."""
     parts = [p.strip() for p in str(text).split(":")]
-    try:
-        vals = [float(p) for p in parts]
-    except ValueError:
-        raise InputError(f"--alpha-deg {text!r} is not a number or start:stop:step; write e.g. "
-                         "--alpha-deg 4 or --alpha-deg -4:12:2") from None
-    if not all(math.isfinite(v) for v in vals):
-        raise InputError(f"--alpha-deg {text!r} must be finite")
+    if len(parts) not in (1, 3):
+        raise InputError(f"--alpha-deg {excerpt(text)}: a range has three parts start:stop:step, "
+                         "e.g. -4:12:2")
+    fix = "write e.g. --alpha-deg 4 or --alpha-deg -4:12:2"
+    vals = [float(parse_number(p, f"--alpha-deg {label}", bound, fix=fix))
+            for p, label, bound in zip(parts, ("start", "stop", "step") if len(parts) == 3
+                                       else ("",), (ANGLE_DEG, ANGLE_DEG, STEP_DEG))]
     if len(vals) == 1:
         return np.array(vals)
-    if len(vals) != 3:
-        raise InputError(f"--alpha-deg {text!r}: a range has three parts start:stop:step, e.g. "
-                         "-4:12:2")
     start, stop, step = vals
     if step == 0 or (stop - start) * step < 0:
-        raise InputError(f"--alpha-deg {text!r}: the step must be nonzero and point from start "
+        raise InputError(f"--alpha-deg {excerpt(text)}: the step must be nonzero and point from start "
                          "to stop, e.g. -4:12:2")
     n = int(math.floor((stop - start) / step + 1e-9)) + 1
     if n > MAX_ANGLES:
-        raise InputError(f"--alpha-deg {text!r} gives {n} angles; at most {MAX_ANGLES}, use a "
+        raise InputError(f"--alpha-deg {excerpt(text)} gives {n} angles; at most {MAX_ANGLES}, use a "
                          "larger step")
     return start + step * np.arange(n)
 
 
-def _check_common(alpha_deg: np.ndarray, height: Optional[float], panels: int) -> None:
+def _check_common(alpha_deg: np.ndarray, height: Optional[float], panels: int,
+                  pivot: float) -> None:
     if np.any(np.abs(alpha_deg) >= 90.0):
         raise InputError(f"--alpha-deg {alpha_deg[np.abs(alpha_deg) >= 90][0]:g} deg: |alpha| "
                          "must be below 90 deg")
-    if height is not None and not (math.isfinite(height) and height > 0):
-        raise InputError(f"--height-over-chord {height:g} must be finite and > 0 (pivot "
-                         "height above the ground in chords); omit it for free air")
+    parse_number(alpha_deg[0], "--alpha-deg", ANGLE_DEG)
+    if height is not None:
+        parse_number(height, "--height-over-chord", H_OVER_C)
+    parse_number(pivot, "--pivot", X_OVER_C)
     if panels < 8 or panels % 2 or panels > 2000:
         raise InputError(f"--panels {panels} must be an even integer between 8 and 2000, e.g. "
                          "160")
@@ -88,9 +91,8 @@ def airfoil_command(
     from groundeffect.geometry.airfoil import load_section
 
     alphas = parse_alpha_deg(alpha_deg)
-    _check_common(alphas, height_over_chord, panels)
-    if not (math.isfinite(moment_ref) and -1.0 <= moment_ref <= 2.0):
-        raise InputError(f"--moment-ref {moment_ref:g} must be an x/c between -1 and 2")
+    _check_common(alphas, height_over_chord, panels, pivot)
+    parse_number(moment_ref, "--moment-ref", X_OVER_C)
     af = load_section(section)
     sol = solve_section(af, np.radians(alphas), height_over_chord=height_over_chord,
                         pivot=pivot, n_panels=panels)
@@ -105,6 +107,7 @@ def airfoil_command(
         "CL_circulation": sol.CL_circulation,
         "CD_pressure": sol.CD_pressure,
     }
+    require_finite_results("airfoil", {k: data[k] for k in ("CL", "Cm_c4", "CL_circulation")})
     if derivatives:
         ds = [section_derivatives(af, a, height_over_chord=height_over_chord, pivot=pivot,
                                   n_panels=panels, moment_reference=(moment_ref, 0.0))
@@ -153,14 +156,14 @@ def streamlines_command(
     from groundeffect.geometry.airfoil import load_section
     from groundeffect.report.figures_airfoil import plot_streamlines
 
-    _check_common(np.array([alpha_deg]), height_over_chord, panels)
-    if out.suffix.lower() not in (".png", ".svg", ".pdf"):
-        raise InputError(f"--out {out}: the file must end in .png, .svg or .pdf")
-    if height_over_chord is not None and height_over_chord > MAX_STREAMLINE_HEIGHT:
+    output_path("--out", out, folder=False, suffixes=(".png", ".svg", ".pdf"))
+    parse_number(alpha_deg, "--alpha-deg", ANGLE_DEG)
+    if height_over_chord is not None and MAX_STREAMLINE_HEIGHT < height_over_chord < math.inf:
         raise InputError(f"--height-over-chord {height_over_chord:g}: the streamline figure "
                          "shows the section down to the ground on one scale, so h/c must be at "
                          f"most {MAX_STREAMLINE_HEIGHT:g} (higher up the flow is nearly free "
                          "air: omit the option)")
+    _check_common(np.array([alpha_deg]), height_over_chord, panels, pivot)
     af = load_section(section)
     sol = solve_section(af, np.radians(alpha_deg), height_over_chord=height_over_chord,
                         pivot=pivot, n_panels=panels)

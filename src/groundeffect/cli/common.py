@@ -30,6 +30,41 @@ def load_config(path: Optional[Path]) -> Aircraft:
     return load_aircraft(path)
 
 
+def number_flag(flag: str, value, bound, *, fix: str = ""):
+    """A flag's number through the one number parser (the loaders' too): finite, within
+    ``bound`` (:mod:`groundeffect.limits`); ``None`` passes (an omitted option)."""
+    from groundeffect.validation import parse_number
+
+    return None if value is None else parse_number(value, flag, bound, fix=fix)
+
+
+def output_path(flag: str, path: Optional[Path], *, folder: bool,
+                suffixes: tuple[str, ...] = ()) -> Optional[Path]:
+    """Check an output path (``--out``, ``--plot``, ``--vtk``) before any work; ``None``
+    passes. See :func:`groundeffect.files.check_output_path`."""
+    from groundeffect.files import check_output_path
+
+    return None if path is None else check_output_path(path, flag=flag, folder=folder,
+                                                       suffixes=suffixes)
+
+
+def require_finite_results(what: str, values: dict[str, Any]) -> None:
+    """Refuse to print a result holding NaN or infinity: a :class:`SolverError` naming the
+    first such value (the inputs drove the method outside its range)."""
+    import numpy as np
+
+    from groundeffect.errors import SolverError
+
+    for key, v in values.items():
+        try:
+            arr = np.asarray(v, dtype=complex)
+        except (TypeError, ValueError):
+            continue
+        if arr.size and not np.all(np.isfinite(arr)):
+            raise SolverError(f"{what}: {key} is not finite (the inputs drive the method outside "
+                              "its range); give values nearer those of an aircraft")
+
+
 def resolve_config(positional: Optional[Path], option: Optional[Path]) -> Optional[Path]:
     """Merge a positional CONFIG argument and ``--config``; both given must agree."""
     from groundeffect.errors import InputError

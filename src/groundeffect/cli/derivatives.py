@@ -9,26 +9,29 @@ import numpy as np
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config, resolve_config
+from groundeffect.cli.common import (ConfigOption, JsonOption, emit_json, load_config,
+                                     output_path, resolve_config)
 from groundeffect.derivatives.sources import derivative_table
 from groundeffect.derivatives.table import DERIVATIVE_NAMES
 from groundeffect.errors import InputError
+from groundeffect.limits import Z
+from groundeffect.validation import parse_number
+
+
+#: Most heights of one table (each costs a trim and lattice solves).
+MAX_HEIGHTS = 50
 
 
 def parse_heights(text: str) -> list[float]:
-    """Parse ``"10,5,2,1,0.5"`` into floats, with a clear error."""
-    try:
-        values = [float(v) for v in text.split(",") if v.strip()]
-    except ValueError:
-        raise InputError(f"--heights {text!r} is not a comma-separated list of numbers; write "
-                         "e.g. --heights 10,5,2,1,0.5") from None
-    if not values:
+    """Parse ``"10,5,2,1,0.5"`` into floats (each through the one number parser, within
+    :data:`groundeffect.limits.Z`), with a clear error."""
+    items = [v for v in str(text).split(",") if v.strip()]
+    if not items:
         raise InputError("--heights is empty; write e.g. --heights 10,5,2,1,0.5")
-    for v in values:
-        if not np.isfinite(v) or v <= 0:
-            raise InputError(f"--heights contains {v:g}; heights z = H/c_bar must be finite "
-                             "and > 0")
-    return values
+    if len(items) > MAX_HEIGHTS:
+        raise InputError(f"--heights gives {len(items)} heights; at most {MAX_HEIGHTS}")
+    return [float(parse_number(v, "--heights: a height z = H/c_bar", Z,
+                               fix="write e.g. --heights 10,5,2,1,0.5")) for v in items]
 
 
 @app.command("derivatives")
@@ -50,12 +53,13 @@ def derivatives_command(
     json: JsonOption = False,
 ) -> None:
     """Derivative table vs height z = H/c_bar (alpha derivatives per rad), with HS (Eq. 4)."""
-    aircraft = load_config(resolve_config(config_file, config))
+    plot = output_path("--plot", plot, folder=True)
+    if plot is not None and source != "vlm":
+        raise InputError("--plot draws the vortex-lattice figures; give --source vlm")
     zs = parse_heights(heights) if heights is not None else None
+    aircraft = load_config(resolve_config(config_file, config))
     files: list[str] = []
     if plot is not None:
-        if source != "vlm":
-            raise InputError("--plot draws the vortex-lattice figures; give --source vlm")
         from groundeffect.derivatives.vlm_table import solve_vlm_derivatives
 
         result = solve_vlm_derivatives(aircraft, heights=zs)
@@ -96,12 +100,9 @@ def _write_vlm_figures(aircraft, result, folder: Path) -> list[str]:
     import matplotlib.pyplot as plt
 
     from groundeffect.derivatives.vlm_table import figure_data
-    from groundeffect.files import save_figure
+    from groundeffect.files import OutputSet
     from groundeffect.report import figures_vlm as F
 
-    if folder.exists() and not folder.is_dir():
-        raise InputError(f"--plot {folder} is a file; give a folder")
-    folder.mkdir(parents=True, exist_ok=True)
     d = figure_data(aircraft, result)
     note = "flaps and elevator fixed at the free-air trim"
     figs = {"fig4_vlm.png": F.plot_fig4(d.fig4, title_note=note),
@@ -109,8 +110,11 @@ def _write_vlm_figures(aircraft, result, folder: Path) -> list[str]:
             "spanwise_loading_vlm.png": F.plot_spanwise_loading(d.loading),
             "table_A1_vs_vlm.png": F.plot_table_comparison(
                 d.comparison, CL_0=aircraft.parameters.CL_0)}
-    out = []
-    for name, fig in figs.items():
-        out.append(str(save_figure(fig, folder / name, dpi=110)))
-        plt.close(fig)
-    return out
+    try:
+        with OutputSet(folder, flag="--plot") as written:
+            for name, fig in figs.items():
+                fig.savefig(written.path(name), dpi=110)
+    finally:
+        for fig in figs.values():
+            plt.close(fig)
+    return [str(p) for p in written.written]

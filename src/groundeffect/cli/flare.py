@@ -9,19 +9,13 @@ from typing import Annotated, Optional
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config
-from groundeffect.errors import InputError
+from groundeffect.cli.common import (ConfigOption, JsonOption, emit_json, load_config,
+                                     number_flag, output_path)
+from groundeffect.limits import FLARE_HEIGHT, GAIN, T_MAX, TIME_CONSTANT, Bound
 
-
-def _check(flag: str, value: float, *, low: float, strict: bool, unit: str, example: str) -> float:
-    """Flag values: finite and above ``low`` (strictly if ``strict``)."""
-    if not math.isfinite(value):
-        raise InputError(f"{flag} must be a finite number, got {value}; give e.g. {flag} {example}")
-    if (value <= low) if strict else (value < low):
-        rel = ">" if strict else ">="
-        raise InputError(f"{flag} must be {rel} {low:g}{unit}, got {value:g}; give e.g. "
-                         f"{flag} {example}")
-    return value
+#: Entry glide: descending, at most 30 deg (the flare law's exponential is tangent to it).
+GLIDE_DEG = Bound(0.0, 30.0, unit="deg", low_open=True, why="a glide descends at more than 0 "
+                                                             "and at most 30 deg")
 
 
 def _touchdown_json(td, *, pitch_deg: float) -> dict:
@@ -73,16 +67,15 @@ def flare_command(
     from groundeffect.flare.law import FlareLaw
     from groundeffect.simulation.flare import FlareInputs, simulate_flare
 
-    _check("--gain", gain, low=0.0, strict=False, unit=" rad/s^2/m", example="0.03")
-    _check("--Tv", Tv, low=0.0, strict=False, unit=" s", example="2")
-    _check("--glide-deg", glide_deg, low=0.0, strict=True, unit=" deg", example="3")
-    if glide_deg > 30.0:
-        raise InputError(f"--glide-deg must be <= 30 deg, got {glide_deg:g}; give e.g. "
-                         "--glide-deg 3")
-    _check("--touchdown-height", touchdown_height, low=0.0, strict=True, unit=" m", example="3")
-    _check("--t-max", t_max, low=0.0, strict=True, unit=" s", example="60")
-    if entry_height is not None:
-        _check("--entry-height", entry_height, low=0.0, strict=True, unit=" m", example="17")
+    out = output_path("--out", out, folder=True)
+    gain = number_flag("--gain", gain, GAIN, fix="give e.g. --gain 0.03")
+    Tv = number_flag("--Tv", Tv, TIME_CONSTANT, fix="give e.g. --Tv 2")
+    glide_deg = number_flag("--glide-deg", glide_deg, GLIDE_DEG, fix="give e.g. --glide-deg 3")
+    touchdown_height = number_flag("--touchdown-height", touchdown_height, FLARE_HEIGHT,
+                                   fix="give e.g. --touchdown-height 3")
+    t_max = number_flag("--t-max", t_max, T_MAX, fix="give e.g. --t-max 60")
+    entry_height = number_flag("--entry-height", entry_height, FLARE_HEIGHT,
+                               fix="give e.g. --entry-height 17")
 
     aircraft = load_config(config)
     table, _ = derivative_table(aircraft, source=source)
@@ -95,22 +88,21 @@ def flare_command(
 
     files: list[str] = []
     if out is not None:
-        from groundeffect.files import write_text
-        from groundeffect.report.figures_flare import plot_fig8, plot_fig9, save_png_svg
+        import matplotlib.pyplot as plt
 
-        try:
-            out.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            raise InputError(f"--out {out}: cannot create the folder ({exc.strerror}); choose "
-                             "another path") from None
-        files.append(str(write_text(out / "flare_history.csv", _history_csv(result.history))))
+        from groundeffect.files import OutputSet
+        from groundeffect.report.figures_flare import plot_fig8, plot_fig9
+
         fig = (plot_fig8 if no_ground_effect else plot_fig9)(result)
         try:
-            files += [str(p) for p in save_png_svg(fig, out / "flare")]
+            with OutputSet(out, flag="--out") as written:
+                written.path("flare_history.csv").write_text(_history_csv(result.history),
+                                                             encoding="utf-8")
+                fig.savefig(written.path("flare.png"), dpi=150)
+                fig.savefig(written.path("flare.svg"))
         finally:
-            import matplotlib.pyplot as plt
-
             plt.close(fig)
+        files = [str(p) for p in written.written]
 
     td, ideal = result.touchdown, result.ideal.touchdown
     if json:

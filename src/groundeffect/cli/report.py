@@ -81,6 +81,9 @@ def report_command(
     """Run every stage and write figures (PNG, SVG), tables (CSV, JSON), run.json and a
     self-contained report.html into --out."""
     os.environ.setdefault("MPLBACKEND", "Agg")
+    from groundeffect.report.html import check_report_target
+
+    check_report_target(out)  # before the work: a bad --out costs no time
     from rich.console import Console
 
     from groundeffect.pipeline import make_inputs, run_pipeline

@@ -11,17 +11,19 @@ import numpy as np
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config
+from groundeffect.cli.common import (ConfigOption, JsonOption, emit_json, load_config,
+                                     number_flag, output_path, require_finite_results)
 from groundeffect.derivatives import height_stability
 from groundeffect.derivatives.table import DerivativeTable
 from groundeffect.dynamics.linear import (POLYNOMIAL_VARIANTS, characteristic_polynomial,
                                           polynomial_roots)
 from groundeffect.dynamics.modes import identify_modes
 from groundeffect.errors import InputError
+from groundeffect.validation import excerpt
 from groundeffect.flare.closed_loop import FlareController, build_closed_loop
 from groundeffect.flare.root_locus import (P_unstable_below_z, closed_loop_modes,
                                            root_locus_gain, root_locus_height)
-from groundeffect.validation import require_finite, require_positive
+from groundeffect.limits import CD_TRIM, DERIVATIVE, GAIN, LOCUS_POINTS, TIME_CONSTANT, Z
 
 
 @app.command("hs")
@@ -37,7 +39,10 @@ def hs_command(
     json: JsonOption = False,
 ) -> None:
     """Static height stability HS = C_Lz - (C_mz/C_malpha) C_Lalpha (paper Eq. 4); HS < 0 is stable."""
-    given = {"CL_alpha": CL_alpha, "CL_z": CL_z, "Cm_alpha": Cm_alpha, "Cm_z": Cm_z}
+    given = {k: number_flag("--" + k.replace("_", "-"), v, DERIVATIVE)
+             for k, v in (("CL_alpha", CL_alpha), ("CL_z", CL_z), ("Cm_alpha", Cm_alpha),
+                          ("Cm_z", Cm_z))}
+    height = number_flag("--height", height, Z)
     if height is not None:
         table = load_config(config).derivatives
         if table is None:
@@ -53,6 +58,7 @@ def hs_command(
                              "the configuration's table")
         values = given
     hs = height_stability(**values)
+    require_finite_results("hs", {"HS": hs})
     verdict = "stable" if hs < 0 else ("neutral" if hs == 0 else "unstable")
     if json:
         emit_json({**values, "z": height, "HS": hs, "stable": bool(hs < 0)})
@@ -74,12 +80,12 @@ def _table(aircraft, source: Optional[str]) -> DerivativeTable:
 
 
 def _derivative_set(config, height: float, CD0: Optional[float], source: Optional[str] = None):
+    height = number_flag("--height", height, Z, fix="give a height z = H/c_bar inside the table")
+    CD0 = number_flag("--CD0", CD0, CD_TRIM, fix="give the trimmed drag coefficient, e.g. 0.17")
     aircraft = load_config(config)
     table = _table(aircraft, source)
-    require_finite("--height", height, fix="give a height z = H/c_bar inside the table")
     d = table.at(height)
     if CD0 is not None:
-        require_positive("--CD0", CD0, fix="give the trimmed drag coefficient, e.g. 0.17")
         d = d.replace(CD_0=float(CD0))
     return aircraft, d
 
@@ -117,8 +123,10 @@ def modes_command(
 ) -> None:
     """Characteristic polynomial, roots and modes (alpha, P, aperiodic) at one height."""
     if variant not in POLYNOMIAL_VARIANTS:
-        raise InputError(f"--variant {variant!r} is unknown; use one of "
+        raise InputError(f"--variant {excerpt(variant)} is unknown; use one of "
                          f"{', '.join(POLYNOMIAL_VARIANTS)}")
+    gain = number_flag("--gain", gain, GAIN)
+    Tv = number_flag("--Tv", Tv, TIME_CONSTANT)
     aircraft, d = _derivative_set(config, height, CD0, source)
     p = aircraft.parameters
     out: dict = {"z": d.z, "CD_0": d.CD_0, "CL_0": d.CL_0, "HS": d.HS, "t_n_s": p.t_n,
@@ -146,6 +154,7 @@ def modes_command(
     out["polynomial"] = list(coeffs)  # highest power of s (per tau) first
     out["roots"] = list(polynomial_roots(coeffs))
     out["modes"] = [m.as_dict() for m in modes]
+    require_finite_results("modes", {"polynomial": out["polynomial"], "roots": out["roots"]})
     if json:
         emit_json(out)
         return
@@ -167,14 +176,19 @@ OutOption = Annotated[Optional[Path], typer.Option(
     "--out", help="Folder for the figure (PNG and SVG); created if missing.")]
 
 
-def _out_dir(out: Optional[Path]) -> Optional[Path]:
-    if out is None:
-        return None
-    out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out {out} is a file; give a folder for the figures")
-    out.mkdir(parents=True, exist_ok=True)
-    return out
+def _save_locus_figure(fig, out: Path, stem: str) -> list[Path]:
+    """The figure as PNG and SVG in ``out``, both or neither."""
+    import matplotlib.pyplot as plt
+
+    from groundeffect.files import OutputSet
+
+    try:
+        with OutputSet(out, flag="--out") as files:
+            fig.savefig(files.path(f"{stem}.png"), dpi=150)
+            fig.savefig(files.path(f"{stem}.svg"))
+    finally:
+        plt.close(fig)
+    return files.written
 
 
 def _threshold_lines(locus, unit: str) -> list[str]:
@@ -196,27 +210,28 @@ def rootlocus_height_command(
     json: JsonOption = False,
 ) -> None:
     """Open-loop roots as z goes from --z-start down to --z-end; P_unstable_below_z root-found."""
+    out = output_path("--out", out, folder=True)
+    z_start = number_flag("--z-start", z_start, Z)
+    z_end = number_flag("--z-end", z_end, Z)
+    points = number_flag("--points", points, LOCUS_POINTS)
+    CD0 = number_flag("--CD0", CD0, CD_TRIM, fix="give the trimmed drag coefficient, e.g. 0.17")
     aircraft = load_config(config)
     table = _table(aircraft, source)
     if CD0 is not None:
-        require_positive("--CD0", CD0, fix="give the trimmed drag coefficient, e.g. 0.17")
         cols = dict(table.columns)
         cols["CD_0"] = np.full(table.z.size, float(CD0))
         table = DerivativeTable(z=table.z, columns=cols, method=table.method,
                                 source=table.source)
-    for name, v in (("--z-start", z_start), ("--z-end", z_end)):
-        require_finite(name, v)
     table.at(z_start)
     table.at(z_end)  # range checks with the table's message
     locus = root_locus_height(table, aircraft.parameters, z_start=z_start, z_end=z_end,
                               n=points, variant=variant)
     z_P = P_unstable_below_z(locus)
     files = []
-    out_dir = _out_dir(out)
-    if out_dir is not None:
-        from groundeffect.report.figures_stability import plot_root_locus_height, save_png_svg
+    if out is not None:
+        from groundeffect.report.figures_stability import plot_root_locus_height
 
-        files = save_png_svg(plot_root_locus_height(locus), out_dir, "fig5_root_locus_height")
+        files = _save_locus_figure(plot_root_locus_height(locus), out, "fig5_root_locus_height")
     if json:
         emit_json({**locus.as_dict(), "P_unstable_below_z": z_P,
                    "CD_0": float(table.columns["CD_0"][0]), "variant": variant,
@@ -257,16 +272,19 @@ def rootlocus_gain_command(
     json: JsonOption = False,
 ) -> None:
     """Closed-loop roots as V_R goes from 0 to --gain-max at T_v; thresholds root-found."""
+    out = output_path("--out", out, folder=True)
+    Tv = number_flag("--Tv", Tv, TIME_CONSTANT)
+    gain_max = number_flag("--gain-max", gain_max, GAIN)
+    points = number_flag("--points", points, LOCUS_POINTS)
     aircraft, d = _derivative_set(config, height, None, source)
     FlareController(V_R=gain_max, T_v=Tv)  # checks sign and finiteness with a clear message
     locus = root_locus_gain(d, aircraft.parameters, T_v=Tv, V_R_max=gain_max, n=points)
     files = []
-    out_dir = _out_dir(out)
-    if out_dir is not None:
-        from groundeffect.report.figures_stability import plot_root_locus_gain, save_png_svg
+    if out is not None:
+        from groundeffect.report.figures_stability import plot_root_locus_gain
 
-        files = save_png_svg(plot_root_locus_gain(locus), out_dir,
-                             f"root_locus_gain_z{height:g}")
+        files = _save_locus_figure(plot_root_locus_gain(locus), out,
+                                   f"root_locus_gain_z{height:g}")
     if json:
         emit_json({**locus.as_dict(), "z": d.z, "T_v": Tv, "files": [str(f) for f in files]})
         return

@@ -9,8 +9,11 @@ from typing import Annotated, Optional
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config, resolve_config
+from groundeffect.cli.common import (ConfigOption, JsonOption, emit_json, load_config,
+                                     number_flag, require_finite_results, resolve_config)
 from groundeffect.errors import InputError
+from groundeffect.limits import ANGLE_DEG, Q_HAT, Z
+from groundeffect.validation import excerpt, parse_number
 
 
 def parse_deflections(items: list[str] | None) -> dict[str, float]:
@@ -18,13 +21,11 @@ def parse_deflections(items: list[str] | None) -> dict[str, float]:
     out: dict[str, float] = {}
     for item in items or []:
         name, sep, value = item.partition("=")
-        try:
-            deg = float(value)
-        except ValueError:
-            deg = float("nan")
-        if not sep or not name.strip() or not math.isfinite(deg):
-            raise InputError(f"--deflection {item!r} must be NAME=DEGREES with a finite number, "
-                             "e.g. --deflection elevator=-2")
+        if not sep or not name.strip():
+            raise InputError(f"--deflection {excerpt(item)} must be NAME=DEGREES with a finite "
+                             "number, e.g. --deflection elevator=-2")
+        deg = parse_number(value, f"--deflection {excerpt(name.strip())}", ANGLE_DEG,
+                           fix="write NAME=DEGREES, e.g. --deflection elevator=-2")
         out[name.strip()] = math.radians(deg)
     return out
 
@@ -53,13 +54,9 @@ def vlm_command(
     ground effect."""
     from groundeffect.aero3d import solve_vlm
 
-    if not math.isfinite(alpha_deg):
-        raise InputError(f"--alpha-deg must be finite, got {alpha_deg}")
-    if not abs(alpha_deg) < 90.0:
-        raise InputError(f"--alpha-deg {alpha_deg:g} deg: |alpha| must be below 90 deg")
-    if height is not None and not (math.isfinite(height) and height > 0):
-        raise InputError(f"--height = {height:g} must be finite and > 0 (z = H/c_bar of the "
-                         "wing's mean quarter chord); omit it for free air")
+    alpha_deg = number_flag("--alpha-deg", alpha_deg, ANGLE_DEG)
+    height = number_flag("--height", height, Z)
+    q_hat = number_flag("--q-hat", q_hat, Q_HAT)
     aircraft = load_config(resolve_config(config_file, config))
     g = aircraft.geometry
     if g is None:
@@ -91,6 +88,9 @@ def vlm_command(
                                     for k, v in sol.control_deflections.items()},
         "n_panels": int(sol.lattice.n_panels),
     }
+    require_finite_results("vlm", {"CL": sol.CL, "CD": sol.CD, "Cm": sol.Cm,
+                                   "CL_surface": list(sol.CL_surface.values()),
+                                   "Cm_surface": list(sol.Cm_surface.values())})
     if json:
         emit_json(data)
         return

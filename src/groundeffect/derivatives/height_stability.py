@@ -28,6 +28,11 @@ def height_stability(CL_alpha, CL_z, Cm_alpha, Cm_z):
     if np.any(Cm_alpha_arr == 0.0):
         raise InputError("Cm_alpha = 0: height stability at constant Cm needs a nonzero pitch "
                          "stiffness; give Cm_alpha < 0 (statically stable) or > 0")
-    hs = np.asarray(CL_z, dtype=float) - (np.asarray(Cm_z, dtype=float) / Cm_alpha_arr) \
-        * np.asarray(CL_alpha, dtype=float)
+    with np.errstate(over="ignore", invalid="ignore"):
+        hs = np.asarray(CL_z, dtype=float) - (np.asarray(Cm_z, dtype=float) / Cm_alpha_arr) \
+            * np.asarray(CL_alpha, dtype=float)
+    if not np.all(np.isfinite(hs)):
+        raise InputError("HS = C_Lz - (C_mz/C_malpha) C_Lalpha overflows: C_malpha is too close "
+                         "to 0 for these C_mz and C_Lalpha; give derivatives of an aircraft "
+                         "(|C_malpha| of order 0.1 to 10 per rad)")
     return float(hs) if hs.ndim == 0 else hs

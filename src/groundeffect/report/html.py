@@ -19,8 +19,8 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-from groundeffect.errors import InputError
-from groundeffect.files import save_figure, write_text
+from groundeffect.errors import InputError, OutputError
+from groundeffect.files import check_output_path, save_figure, show_path, write_text
 
 #: Tables longer than this are folded in a <details> element on the page.
 LONG_TABLE_ROWS = 30
@@ -238,20 +238,15 @@ def run_info(result, files: list[str]) -> dict:
     }
 
 
-def _check_target(out: Path) -> None:
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out {out} is a file; give a folder for the report")
+def check_report_target(out) -> Path:
+    """Refuse a report folder that cannot take the report (see
+    :func:`groundeffect.files.check_output_path`), or a non-empty folder that holds no earlier
+    report; nothing is created. Run it before the work."""
+    out = check_output_path(out, flag="--out", folder=True)
     if out.is_dir() and any(out.iterdir()) and not (out / MARKER).is_file():
-        raise InputError(f"--out {out} is a non-empty folder that does not hold a groundeffect "
-                         f"report (no {MARKER}); choose a new or empty folder")
-    parent = out.parent if str(out.parent) else Path(".")
-    if parent.exists() and not parent.is_dir():
-        raise InputError(f"--out {out}: {parent} is a file; give a folder for the report")
-    try:
-        parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError(f"--out {out}: cannot create folder {parent} ({exc.strerror}); choose "
-                         "another place") from None
+        raise InputError(f"--out {show_path(out)} is a non-empty folder that does not hold a "
+                         f"groundeffect report (no {MARKER}); choose a new or empty folder")
+    return out
 
 
 def _build(result, folder: Path) -> list[str]:
@@ -285,12 +280,17 @@ def write_report(result, out: str | Path) -> Path:
     it is moved aside first and removed once the new report is in place, and put back if the
     rename fails. Returns the report folder.
     """
-    out = Path(out)
-    _check_target(out)
+    out = check_report_target(out)
     parent = out.parent if str(out.parent) else Path(".")
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=parent))
+    top = None  # the highest parent folder this call creates, removed again on failure
+    q = Path(os.path.abspath(parent))
+    while not q.exists():
+        top, q = q, q.parent
     old: Path | None = None
+    tmp: Path | None = None
     try:
+        parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=f".{out.name[:40]}.tmp-", dir=parent))
         _build(result, tmp)
         os.chmod(tmp, 0o755)
         if out.exists():
@@ -303,13 +303,20 @@ def write_report(result, out: str | Path) -> Path:
                 os.replace(old, out)
                 old = None
             raise
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
+    except BaseException as exc:
+        if tmp is not None:
+            shutil.rmtree(tmp, ignore_errors=True)
+        if top is not None:
+            shutil.rmtree(top, ignore_errors=True)
         for f in result.figures:  # close what _build did not reach
             with contextlib.suppress(Exception):
                 import matplotlib.pyplot as plt
 
                 plt.close(f.figure)
+        if isinstance(exc, OSError):
+            raise OutputError(f"--out {show_path(out)}: cannot write the report "
+                              f"({exc.strerror or exc}); nothing was written; free some space "
+                              "or choose another folder") from None
         raise
     if old is not None:
         shutil.rmtree(old, ignore_errors=True)
