@@ -43,11 +43,12 @@ import numpy as np
 
 from groundeffect.errors import ConfigError, GeometryError, InputError
 from groundeffect.files import is_regular_file
+from groundeffect.geometry.airfoil import load_section
 from groundeffect.limits import (ANGLE_DEG, AREA, H_CG, LENGTH, N_CHORD, N_SPAN,
                                  POSITIVE_LENGTH, Bound)
-from groundeffect.validation import excerpt, parse_number
 from groundeffect.geometry.planform import (SPACINGS, AircraftGeometry, CamberLine,
                                             ControlSurface, LiftingSurface, WingSection)
+from groundeffect.validation import excerpt, parse_number
 
 #: Geometry tables this parser reads.
 GEOMETRY_TABLES = ("geometry", "wing", "tail")
@@ -103,12 +104,6 @@ def camber_from_airfoil(spec: str, *, base_dir: Path | None = None,
         candidate = Path(base_dir) / spec
         if is_regular_file(candidate):
             target = candidate
-    try:
-        from groundeffect.geometry.airfoil import load_section
-    except ModuleNotFoundError:
-        raise InputError(f"airfoil {excerpt(spec)} needs the section library "
-                         "(groundeffect.geometry.airfoil), which this build lacks; use "
-                         "airfoil = \"flat\"") from None
     line = load_section(target).camber_line(n)
     if isinstance(line, CamberLine):
         return line
