@@ -49,6 +49,11 @@ AREA = Bound(0.0, 1e10, unit="m^2", low_open=True, why="an area must be > 0 and 
 N_CHORD = Bound(1, 64, integer=True, why="1 to 64 chordwise panels (64 resolve any camber line)")
 N_SPAN = Bound(1, 5000, integer=True, why="1 to 5000 spanwise panels per half surface")
 
+#: Control chord / local chord: below 0.1 % (or above 99.9 %) the control's or the fixed
+#: part's panels have no area (chord_fraction = 1e-308 gave zero-area panels, NaN normals).
+CHORD_FRACTION = Bound(1e-3, 0.999, why="a control's chord fraction must be between 0.001 "
+                                        "and 0.999")
+
 #: Angles in degrees (incidence, twist, alpha, deflections): the lattice rotates panels by them.
 ANGLE_DEG = Bound(-90.0, 90.0, unit="deg", low_open=True, high_open=True,
                   why="|angle| must be below 90 deg")

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from groundeffect.errors import GeometryError, InputError
-from groundeffect.limits import (ANGLE_DEG, LENGTH, N_CHORD, N_SPAN,
+from groundeffect.limits import (ANGLE_DEG, CHORD_FRACTION, LENGTH, N_CHORD, N_SPAN,
                                  POSITIVE_LENGTH)
 from groundeffect.validation import excerpt, parse_number, require_finite
 
@@ -27,6 +27,8 @@ SPACINGS = ("cosine", "uniform")
 MIN_SEGMENT_WIDTH = 1e-6
 #: ... and in metres: the lattice merges section and control breaks closer than 1e-12 m.
 MIN_SEGMENT_WIDTH_M = 1e-9
+#: Narrowest control span [m]: the lattice places its edges as strip breaks, matched to 1e-9 m.
+MIN_CONTROL_WIDTH_M = 1e-6
 
 
 @dataclass(frozen=True)
@@ -95,9 +97,15 @@ class ControlSurface:
         if not 0.0 < self.chord_fraction < 1.0:
             raise GeometryError(f"control {self.name!r}: chord_fraction = "
                                 f"{self.chord_fraction:g} must be in (0, 1)")
-        if not self.y_end > self.y_start:
+        try:
+            parse_number(self.chord_fraction, f"control {excerpt(self.name)}: chord_fraction",
+                         CHORD_FRACTION)
+        except InputError as exc:
+            raise GeometryError(str(exc)) from None
+        if not self.y_end - self.y_start >= MIN_CONTROL_WIDTH_M:
             raise GeometryError(f"control {self.name!r}: span extent y = {self.y_start:g} .. "
-                                f"{self.y_end:g} m is empty; give y_end > y_start")
+                                f"{self.y_end:g} m is empty or narrower than "
+                                f"{MIN_CONTROL_WIDTH_M:g} m; give y_end > y_start")
 
 
 @dataclass(frozen=True)
