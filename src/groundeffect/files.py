@@ -227,6 +227,11 @@ class OutputSet:
             self._names.append(name)
         return self._stage / name
 
+    def figure(self, fig, stem: str, *, dpi: int = 150) -> None:
+        """Add ``fig`` to the set as ``stem.png`` (``dpi``) and ``stem.svg``."""
+        fig.savefig(self.path(f"{stem}.png"), dpi=dpi)
+        fig.savefig(self.path(f"{stem}.svg"))
+
     def __exit__(self, exc_type, exc, tb) -> bool:
         try:
             if exc_type is None:

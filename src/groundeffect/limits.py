@@ -59,11 +59,14 @@ ANGLE_DEG = Bound(-90.0, 90.0, unit="deg", low_open=True, high_open=True,
                   why="|angle| must be below 90 deg")
 
 #: Trimmed lift coefficient: a lifting section's potential-flow maximum is about 4 pi.
-CL_TRIM = Bound(0.0, 12.6, low_open=True, why="a trimmed C_L must be > 0 and at most 4 pi "
-                                             "(the potential-flow maximum of a section)")
+#: Below 0.01 the trimmed speed v_n / sqrt(C_L0) exceeds 10 v_n (900 m/s for the paper's
+#: aircraft; C_L0 = 1e-308 overflowed the linear model).
+CL_TRIM = Bound(0.01, 12.6, why="a trimmed C_L must be between 0.01 (the trimmed speed is then "
+                                "10 v_n) and 4 pi (the potential-flow maximum of a section)")
 #: Trimmed drag coefficient: a flat plate broadside to the flow has C_D ~ 2.
-CD_TRIM = Bound(0.0, 3.0, low_open=True, why="a trimmed C_D must be > 0 and at most 3 (a plate "
-                                            "broadside to the flow has C_D ~ 2)")
+#: Above 1e-4: a plate's skin friction alone is ~ 3e-3.
+CD_TRIM = Bound(1e-4, 3.0, why="a trimmed C_D must be between 1e-4 (below any skin friction) and "
+                               "3 (a plate broadside to the flow has C_D ~ 2)")
 #: Derivatives of a table or a flag [per rad, per unit z]: aircraft values are O(0.1-100).
 DERIVATIVE = Bound(-1e4, 1e4, why="a stability derivative must be within +-1e4 (aircraft values "
                                   "are O(0.1-100))")
@@ -73,15 +76,18 @@ Q_HAT = Bound(-1.0, 1.0, why="|q_hat| = |q c_bar / V| must be at most 1 (a linea
                              "small local angles)")
 
 #: Aircraft parameters of [aircraft] and [atmosphere].
-WING_LOADING = Bound(0.0, 1e5, unit="N/m^2", low_open=True,
-                     why="W/S must be > 0 and at most 1e5 N/m^2 (heavy transports ~ 7e3)")
-ASPECT_RATIO = Bound(0.0, 100.0, low_open=True, why="an aspect ratio must be > 0 and at most 100")
+#: (Tiny values underflow the units: v_n, t_n and mu to 0.)
+WING_LOADING = Bound(0.1, 1e5, unit="N/m^2",
+                     why="W/S must be between 0.1 N/m^2 (a paper glider has ~ 3) and 1e5 N/m^2 "
+                         "(heavy transports ~ 7e3)")
+ASPECT_RATIO = Bound(0.1, 100.0, why="an aspect ratio must be between 0.1 and 100")
 TAIL_VOLUME = Bound(0.0, 10.0, why="a tail volume must be in [0, 10] (aircraft: 0.3-1.5)")
-L_Y = Bound(0.0, 100.0, low_open=True, why="c_bar / i_y must be > 0 and at most 100")
+L_Y = Bound(0.01, 100.0, why="c_bar / i_y must be between 0.01 and 100")
 STATIC_MARGIN = Bound(0.0, 10.0, why="a static margin must be in [0, 10] chords")
-DENSITY = Bound(0.0, 2000.0, unit="kg/m^3", low_open=True,
-                why="a density must be > 0 and at most 2000 kg/m^3 (water is 1000)")
-GRAVITY = Bound(0.0, 100.0, unit="m/s^2", low_open=True, why="g must be > 0 and at most 100 m/s^2")
+DENSITY = Bound(1e-3, 2000.0, unit="kg/m^3",
+                why="a density must be between 1e-3 kg/m^3 (40 km up) and 2000 kg/m^3 (water is "
+                    "1000)")
+GRAVITY = Bound(0.1, 100.0, unit="m/s^2", why="g must be between 0.1 and 100 m/s^2")
 #: c.g. position as a fraction of the chord.
 H_CG = Bound(-10.0, 10.0, why="h_cg must be within +-10 chords of the MAC leading edge")
 #: x/c of a pivot or moment reference (2D).

@@ -100,6 +100,7 @@ def test_inline_airfoil_line_with_one_number_is_refused(tmp_path):
 def test_wing_tip_a_hair_from_the_root_is_refused(tmp_path):
     """A tip 3e-19 m from the root once left the lattice an empty list (argmax)."""
     path = _toml(tmp_path, "{ y_m = 9.4491, chord_m", "{ y_m = 3e-19, chord_m")
+    path.write_text(path.read_text().split("[tail.elevator]")[0])  # its span check comes first
     with pytest.raises(ConfigError, match=r"apart, less than 1e-06 of the largest chord"):
         load_aircraft(path)
     body = "SECTION\n0 0 0 1 0\nSECTION\n0 1e-15 0 1 0\n"

@@ -9,8 +9,8 @@ import pytest
 
 from groundeffect.dynamics.coefficients import build_coefficient_model
 from groundeffect.flare.law import FlareLaw
-from groundeffect.report.figures_flare import (plot_fig8, plot_fig9, plot_fig10, plot_flare,
-                                               save_png_svg)
+from groundeffect.files import OutputSet
+from groundeffect.report.figures_flare import plot_fig8, plot_fig9, plot_fig10, plot_flare
 from groundeffect.simulation.flare import FlareInputs, simulate_flare
 
 
@@ -61,7 +61,9 @@ def test_fig8_fig9_titles_and_no_touchdown_marker(runs):
 
 def test_save_png_svg(runs, tmp_path):
     fig = plot_fig9(runs["ground"])
-    paths = save_png_svg(fig, tmp_path / "fig9")
+    with OutputSet(tmp_path, flag="--out") as files:
+        files.figure(fig, "fig9")
+    paths = files.written
     plt.close(fig)
     assert [p.name for p in paths] == ["fig9.png", "fig9.svg"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["fig9.png", "fig9.svg"]

@@ -98,8 +98,7 @@ def flare_command(
             with OutputSet(out, flag="--out") as written:
                 written.path("flare_history.csv").write_text(_history_csv(result.history),
                                                              encoding="utf-8")
-                fig.savefig(written.path("flare.png"), dpi=150)
-                fig.savefig(written.path("flare.svg"))
+                written.figure(fig, "flare")
         finally:
             plt.close(fig)
         files = [str(p) for p in written.written]

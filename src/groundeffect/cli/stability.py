@@ -184,8 +184,7 @@ def _save_locus_figure(fig, out: Path, stem: str) -> list[Path]:
 
     try:
         with OutputSet(out, flag="--out") as files:
-            fig.savefig(files.path(f"{stem}.png"), dpi=150)
-            fig.savefig(files.path(f"{stem}.svg"))
+            files.figure(fig, stem)
     finally:
         plt.close(fig)
     return files.written

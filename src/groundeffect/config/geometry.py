@@ -219,8 +219,11 @@ def _controls(path, name: str, table: dict, ys: list[float]) -> tuple[ControlSur
                               f"non-empty part of the surface's y = {ys[0]:g} .. {ys[-1]:g} m; "
                               "fix y_start_m / y_end_m")
         delta = _angle(path, f"{key}.deflection_deg", c.get("deflection_deg", 0.0))
-        out.append(ControlSurface(name=cname, chord_fraction=cf, deflection=delta,
-                                  y_start=y0, y_end=y1))
+        try:
+            out.append(ControlSurface(name=cname, chord_fraction=cf, deflection=delta,
+                                      y_start=y0, y_end=y1))
+        except GeometryError as exc:
+            raise ConfigError(f"{path}: {key}: {exc}") from None
     names = [c.name for c in out]
     if len(set(names)) != len(names):
         raise ConfigError(f"{path}: [{name}] has controls with the same name {names}; give each "

@@ -33,7 +33,6 @@ and the fix (:class:`ConfigError`).
 
 from __future__ import annotations
 
-import math
 from importlib import resources
 from pathlib import Path
 from typing import Any

@@ -5,13 +5,11 @@ attitude vs time, the ideal flare against the controlled paths. Plot functions t
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Sequence
 
 import numpy as np
 
 from groundeffect.conventions import rad2deg
-from groundeffect.files import save_figure
 
 _COLORS = ("tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown")
 
@@ -118,10 +116,3 @@ def plot_fig10(results: Sequence):
               f"$T_v$ = {r.inputs.law.T_v:g} s" for r in results]
     return plot_flare(results, labels=labels,
                       title="Fig. 10 — Flare maneuver with ground effect at various control gains")
-
-
-def save_png_svg(fig, stem: str | Path) -> list[Path]:
-    """Write ``fig`` as ``stem.png`` (150 dpi) and ``stem.svg``, each atomically."""
-    stem = Path(stem)
-    return [save_figure(fig, stem.with_suffix(".png"), dpi=150),
-            save_figure(fig, stem.with_suffix(".svg"))]

@@ -9,11 +9,9 @@ panel zooms on the slow roots near the origin.
 
 from __future__ import annotations
 
-from pathlib import Path
 
 import numpy as np
 
-from groundeffect.files import save_figure
 
 MODE_STYLE = {
     "alpha": {"color": "#1f77b4", "label": "alpha (short period)"},
@@ -143,14 +141,3 @@ def plot_root_locus_gain(locus, *, figure_number: str | None = None, title_suffi
                  fontsize=11.5)
     fig.tight_layout(rect=(0, 0.06, 1, 1))
     return fig
-
-
-def save_png_svg(fig, out_dir: str | Path, stem: str) -> list[Path]:
-    """Write ``stem.png`` and ``stem.svg`` into ``out_dir`` (atomically); return the paths."""
-    out_dir = Path(out_dir)
-    paths = [save_figure(fig, out_dir / f"{stem}.png", dpi=150),
-             save_figure(fig, out_dir / f"{stem}.svg")]
-    import matplotlib.pyplot as plt
-
-    plt.close(fig)
-    return paths
