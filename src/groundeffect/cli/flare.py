@@ -18,6 +18,11 @@ GLIDE_DEG = Bound(0.0, 30.0, unit="deg", low_open=True, why="a glide descends at
                                                              "and at most 30 deg")
 
 
+def _cell(value: float, width: int, spec: str) -> str:
+    """A table cell: the number, or "-" where there is none (NaN: no touchdown)."""
+    return f"{value:{width}{spec}}" if math.isfinite(value) else f"{'-':>{width}}"
+
+
 def _touchdown_json(td, *, pitch_deg: float) -> dict:
     return {"touchdown_time_s": td.time, "touchdown_distance_m": td.distance,
             "sink_rate_m_s": td.sink_rate, "pitch_deg": pitch_deg}
@@ -120,7 +125,8 @@ def flare_command(
     typer.echo(f"{'':12s}{'time [s]':>10s}{'distance [m]':>14s}{'V_S [m/s]':>11s}"
                f"{'pitch [deg]':>13s}")
     for name, v in (("controlled", td), ("ideal", ideal)):
-        typer.echo(f"{name:12s}{v.time:10.3f}{v.distance:14.1f}{v.sink_rate:11.3f}"
-                   f"{math.degrees(v.pitch):13.2f}")
+        # a run without touchdown (stall, t_max) has no touchdown values: "-", not "nan"
+        typer.echo(f"{name:12s}{_cell(v.time, 10, '.3f')}{_cell(v.distance, 14, '.1f')}"
+                   f"{_cell(v.sink_rate, 11, '.3f')}{_cell(math.degrees(v.pitch), 13, '.2f')}")
     for f in files:
         typer.echo(f"wrote {f}")
