@@ -105,8 +105,9 @@ def test_cli_number_options_exit_0_finite_or_2_one_line(case, value):
 
 
 def test_every_nasty_number_on_every_option_of_hs_and_modes():
-    """The fixed list of nasty numbers (len(NASTY) = 39) on the 9 hs/modes options: 351 cases,
-    each ~10 ms."""
+    """The 37 nasty numbers of _mutations.NASTY on each of the 9 hs and modes options: 333
+    cases, each ~10 ms."""
+    assert len(NASTY) == 37
     for case in range(9):
         for value in NASTY:
             args = _argv(case, value)
