@@ -78,6 +78,15 @@ def excerpt(text, limit: int = EXCERPT_CHARS) -> str:
     return repr(s[:limit]) + f" ... ({len(s)} characters)"
 
 
+def is_number(token: str) -> bool:
+    """True if ``token`` reads as a float (a word of a coordinate or AVL line)."""
+    try:
+        float(token)
+    except (ValueError, OverflowError):
+        return False
+    return True
+
+
 def _digits(n: int) -> int:
     """Decimal digits of ``n`` without converting it to text (Python refuses > 4300 digits)."""
     return int(abs(int(n)).bit_length() * 0.30103) + 1

@@ -419,3 +419,18 @@ def test_json_outputs_stay_finite_for_edge_values():
     data = json.loads(out)
     assert all(np.isfinite(data[k]) for k in ("CL", "CD", "Cm"))
     assert data["CD"] > 0
+
+
+def test_unwritable_output_folder_is_refused_before_the_work(tmp_path, monkeypatch):
+    """A folder without write permission (simulated: the tests may run as root, for whom
+    every folder is writable) is refused by the one output check, before the simulation."""
+    import groundeffect.files as files
+    import groundeffect.simulation.flare as flare_sim
+
+    real_access = os.access
+    monkeypatch.setattr(files.os, "access",
+                        lambda p, mode: False if Path(p) == tmp_path else real_access(p, mode))
+    monkeypatch.setattr(flare_sim, "simulate_flare",
+                        lambda *a, **k: (_ for _ in ()).throw(AssertionError("ran")))
+    _refused(*run("flare", "--out", str(tmp_path / "new")), "permission denied")
+    assert list(tmp_path.iterdir()) == []

@@ -51,7 +51,7 @@ from groundeffect.errors import ConfigError, GeometryError, InputError
 from groundeffect.files import is_regular_file, read_text_file, show_path
 from groundeffect.limits import (ANGLE_DEG, AREA, CONTROL_GAIN, LENGTH, N_CHORD, N_SPAN,
                                  POSITIVE_LENGTH, Bound)
-from groundeffect.validation import excerpt, parse_number
+from groundeffect.validation import excerpt, is_number, parse_number
 from groundeffect.geometry.planform import (AircraftGeometry, CamberLine, ControlSurface,
                                             LiftingSurface, WingSection)
 
@@ -120,14 +120,6 @@ class _Lines:
             return float(parse_number(token, label, bound))
         except InputError as exc:
             raise ConfigError(f"{show_path(self.path)}: line {lineno}: {exc}") from None
-
-
-def _is_number(token: str) -> bool:
-    try:
-        float(token)
-    except (ValueError, OverflowError):
-        return False
-    return True
 
 
 #: Longest surface or title name read [characters]: a name, not a data line.
@@ -247,7 +239,7 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
                 while not lines.done() and _keyword(lines.peek()[1]) is None:
                     ln, cl = lines.peek()
                     parts = cl.replace(",", " ").split()
-                    if not _is_number(parts[0]):
+                    if not is_number(parts[0]):
                         break
                     if len(parts) < 2:
                         raise ConfigError(f"{show_path(lines.path)}: line {ln}: AIRFOIL "
@@ -406,7 +398,7 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
         raise ConfigError(f"{p}: iZsym = -1 (a free-surface image) is not supported; use 0 "
                           "(free air) or 1 (ground plane)")
     cdp = 0.0
-    if not lines.done() and _is_number(lines.peek()[1].split()[0]):
+    if not lines.done() and is_number(lines.peek()[1].split()[0]):
         cdp = lines.numbers("header CDp", 1, 1)[0]
     raw_surfaces = []
     while not lines.done():

@@ -21,7 +21,7 @@ from scipy.interpolate import CubicSpline
 from groundeffect.errors import ConfigError, GeometryError, InputError
 from groundeffect.files import is_regular_file, read_text_file, show_path
 from groundeffect.limits import Bound
-from groundeffect.validation import excerpt, parse_number
+from groundeffect.validation import excerpt, is_number, parse_number
 from groundeffect.geometry.naca import naca_thickness, parse_naca
 
 MIN_FILE_POINTS = 10
@@ -208,7 +208,7 @@ def parse_dat(text: str, *, source: str = "<text>") -> Airfoil:
         if not s:
             continue
         parts = s.replace(",", " ").split()
-        if not all(_is_number(p) for p in parts):
+        if not all(is_number(p) for p in parts):
             if name is None and not rows:
                 name = s[:200]
                 continue
@@ -259,13 +259,6 @@ def parse_dat(text: str, *, source: str = "<text>") -> Airfoil:
     xy = xy[keep]
     return _normalised_contour(name, xy[:, 0], xy[:, 1], source)
 
-
-def _is_number(token: str) -> bool:
-    try:
-        float(token)
-    except (ValueError, OverflowError):
-        return False
-    return True
 
 
 def _normalised_contour(name: str, x: np.ndarray, z: np.ndarray, source: str) -> Airfoil:
