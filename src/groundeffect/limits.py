@@ -1,7 +1,7 @@
 """Bounds on the numbers a user may give (files and flags), each with the reason it holds.
 
 One table of bounds for the TOML and AVL loaders and the CLI flags, read through
-:func:`groundeffect.validation.parse_number`. A bound is where the physics or the method stops
+:func:`groundeffect.inputs.parse_number`. A bound is where the physics or the method stops
 being meaningful, or where a value so far outside any aircraft would overflow a product
 (``b_ref ** 2``, the Table B1 polynomial) before a check could name it.
 """

@@ -14,7 +14,7 @@ from groundeffect.cli import app
 from groundeffect.cli.common import JsonOption, emit_json, output_path, require_finite_results
 from groundeffect.errors import InputError
 from groundeffect.limits import ANGLE_DEG, H_OVER_C, X_OVER_C, Bound
-from groundeffect.validation import excerpt, parse_number
+from groundeffect.inputs import excerpt, parse_number
 
 MAX_ANGLES = 721
 #: Step of an --alpha-deg range [deg]: within +-180 (the span of the angles).

@@ -34,7 +34,7 @@ def load_config(path: Optional[Path]) -> Aircraft:
 def number_flag(flag: str, value, bound, *, fix: str = ""):
     """A flag's number through the one number parser (the loaders' too): finite, within
     ``bound`` (:mod:`groundeffect.limits`); ``None`` passes (an omitted option)."""
-    from groundeffect.validation import parse_number
+    from groundeffect.inputs import parse_number
 
     return None if value is None else parse_number(value, flag, bound, fix=fix)
 

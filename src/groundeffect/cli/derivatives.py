@@ -15,7 +15,7 @@ from groundeffect.derivatives.sources import derivative_table
 from groundeffect.derivatives.table import DERIVATIVE_NAMES
 from groundeffect.errors import InputError
 from groundeffect.limits import Z
-from groundeffect.validation import parse_number
+from groundeffect.inputs import parse_number
 
 
 #: Most heights of one table (each costs a trim and lattice solves).

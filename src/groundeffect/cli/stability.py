@@ -19,7 +19,7 @@ from groundeffect.dynamics.linear import (POLYNOMIAL_VARIANTS, characteristic_po
                                           polynomial_roots)
 from groundeffect.dynamics.modes import identify_modes
 from groundeffect.errors import InputError
-from groundeffect.validation import excerpt
+from groundeffect.inputs import excerpt
 from groundeffect.flare.closed_loop import FlareController, build_closed_loop
 from groundeffect.flare.root_locus import (P_unstable_below_z, closed_loop_modes,
                                            root_locus_gain, root_locus_height)

@@ -13,7 +13,7 @@ from groundeffect.cli.common import (ConfigOption, JsonOption, emit_json, load_c
                                      number_flag, require_finite_results, resolve_config)
 from groundeffect.errors import InputError
 from groundeffect.limits import ANGLE_DEG, Q_HAT, Z
-from groundeffect.validation import excerpt, parse_number
+from groundeffect.inputs import excerpt, parse_number
 
 
 def parse_deflections(items: list[str] | None) -> dict[str, float]:

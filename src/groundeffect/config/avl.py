@@ -49,11 +49,11 @@ from groundeffect.aircraft import Aircraft, AircraftParameters
 from groundeffect.config.geometry import camber_from_airfoil, check_surfaces_apart
 from groundeffect.errors import ConfigError, GeometryError, InputError
 from groundeffect.files import is_regular_file, read_text_file, show_path
-from groundeffect.limits import (ANGLE_DEG, AREA, CONTROL_GAIN, LENGTH, N_CHORD, N_SPAN,
-                                 POSITIVE_LENGTH, Bound)
-from groundeffect.validation import excerpt, is_number, parse_number
 from groundeffect.geometry.planform import (AircraftGeometry, CamberLine, ControlSurface,
                                             LiftingSurface, WingSection)
+from groundeffect.limits import (ANGLE_DEG, AREA, CONTROL_GAIN, LENGTH, N_CHORD, N_SPAN,
+                                 POSITIVE_LENGTH, Bound)
+from groundeffect.inputs import excerpt, is_number, parse_number
 
 #: SCALE factors: a scale of 1e300 would carry any length past every bound.
 _SCALE = Bound(-1e4, 1e4, why="a SCALE factor must be within +-1e4")

@@ -48,7 +48,7 @@ from groundeffect.limits import (ANGLE_DEG, AREA, H_CG, LENGTH, N_CHORD, N_SPAN,
                                  POSITIVE_LENGTH, Bound)
 from groundeffect.geometry.planform import (SPACINGS, AircraftGeometry, CamberLine,
                                             ControlSurface, LiftingSurface, WingSection)
-from groundeffect.validation import excerpt, parse_number
+from groundeffect.inputs import excerpt, parse_number
 
 #: Geometry tables this parser reads.
 GEOMETRY_TABLES = ("geometry", "wing", "tail")

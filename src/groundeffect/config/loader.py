@@ -54,7 +54,7 @@ from groundeffect.files import read_text_file, show_path
 from groundeffect.limits import (ASPECT_RATIO, CD_TRIM, CL_TRIM, DENSITY, DERIVATIVE, GRAVITY,
                                  L_Y, POSITIVE_LENGTH, STATIC_MARGIN, TAIL_VOLUME, WING_LOADING,
                                  Z, Bound)
-from groundeffect.validation import excerpt, parse_number
+from groundeffect.inputs import excerpt, parse_number
 
 DEFAULT_CONFIG_NAME = "paper_aircraft.toml"
 

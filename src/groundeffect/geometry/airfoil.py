@@ -21,7 +21,7 @@ from scipy.interpolate import CubicSpline
 from groundeffect.errors import ConfigError, GeometryError, InputError
 from groundeffect.files import is_regular_file, read_text_file, show_path
 from groundeffect.limits import Bound
-from groundeffect.validation import excerpt, is_number, parse_number
+from groundeffect.inputs import excerpt, is_number, parse_number
 from groundeffect.geometry.naca import naca_thickness, parse_naca
 
 MIN_FILE_POINTS = 10

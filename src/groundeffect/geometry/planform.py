@@ -17,7 +17,8 @@ import numpy as np
 from groundeffect.errors import GeometryError, InputError
 from groundeffect.limits import (ANGLE_DEG, CHORD_FRACTION, LENGTH, N_CHORD, N_SPAN,
                                  POSITIVE_LENGTH)
-from groundeffect.validation import excerpt, parse_number, require_finite
+from groundeffect.inputs import excerpt, parse_number
+from groundeffect.validation import require_finite
 
 SPACINGS = ("cosine", "uniform")
 
