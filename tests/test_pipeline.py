@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
-from groundeffect.errors import InputError, SolverError  # noqa: E402
+from groundeffect.errors import InputError, OutputError, SolverError  # noqa: E402
 from groundeffect.pipeline import (  # noqa: E402
     Claim, FigureOutput, ReportOptions, Stage, StageOutput, make_inputs, run_pipeline,
     stage_derivatives,
@@ -147,7 +147,9 @@ def test_failed_write_leaves_earlier_report_untouched(inputs, tmp_path, monkeypa
     def boom(*a, **k):
         raise OSError("disk full")
     monkeypatch.setattr(H, "render_html", boom)
-    with pytest.raises(OSError, match="disk full"):
+    # an OSError while writing (a full disk) is the user's to fix: one line, exit 2
+    with pytest.raises(OutputError, match="cannot write the report .disk full.; nothing was "
+                                          "written"):
         write_report(run_pipeline(inputs, stages=[_figure_stage("b")]), out)
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
     assert [p.name for p in tmp_path.iterdir()] == ["rep"]

@@ -29,6 +29,7 @@ import numpy as np
 from groundeffect.aircraft import Aircraft
 from groundeffect.config import default_config_path, load_aircraft
 from groundeffect.errors import GroundEffectError, InputError, SolverError
+from groundeffect.files import read_bytes_file
 from groundeffect.validation import require_positive
 
 # ----------------------------------------------------------------------------- typed data
@@ -212,7 +213,7 @@ def make_inputs(config_path: str | Path | None = None,
     """Load the configuration (None: the embedded paper aircraft) and hash its bytes."""
     aircraft = load_aircraft(config_path)
     path = default_config_path() if config_path is None else Path(config_path)
-    data = path.read_bytes()
+    data = read_bytes_file(path, what="configuration file")
     label = "embedded default (paper aircraft)" if config_path is None else str(path)
     return ReportInputs(aircraft=aircraft, config_label=label,
                         config_sha256=hashlib.sha256(data).hexdigest(),

@@ -434,3 +434,10 @@ def test_unwritable_output_folder_is_refused_before_the_work(tmp_path, monkeypat
                         lambda *a, **k: (_ for _ in ()).throw(AssertionError("ran")))
     _refused(*run("flare", "--out", str(tmp_path / "new")), "permission denied")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_toml_string_is_not_a_number(tmp_path):
+    """The one number parser reads text (AVL lines, flags); a TOML value is typed, so a quoted
+    "1.8" stays a string and is refused."""
+    with pytest.raises(ConfigError, match=r"trim.CL_0' must be a number, got the string '1.8'"):
+        load_aircraft(_toml(tmp_path, "CL_0 = 1.8", 'CL_0 = "1.8"'))

@@ -84,7 +84,11 @@ def _where(path: Path | str, key: str) -> str:
 
 
 def _number(path, key: str, value: Any, bound: Bound | None = None) -> float:
-    """A number of the file through the one number parser, refused with the file and key."""
+    """A number of the file through the one number parser, refused with the file and key.
+    TOML types its values: a string is not a number here, even "1.8"."""
+    if isinstance(value, str):
+        raise ConfigError(f"{_where(path, key)} must be a number, got the string "
+                          f"{excerpt(value)}; write it without quotes")
     try:
         return float(parse_number(value, _where(path, key), bound))
     except InputError as exc:
