@@ -132,10 +132,11 @@ def test_dat_point_one_ulp_from_its_neighbour_is_merged(tmp_path):
 def test_self_intersection_test_has_bounded_memory_and_agrees_with_all_pairs():
     """12,000 points once needed > 5 GB (1.5 GB at 5,000): the all-pairs matrices. Now a
     chunked sweep over x-overlapping pairs; it agrees with a brute-force loop on random
-    polylines and finds a planted crossing in a 12,000-point contour."""
+    polylines (a crossing where it finds one, the pair it names crosses) and finds a planted
+    crossing in a 12,000-point contour."""
     from groundeffect.geometry.airfoil import first_self_intersection
 
-    def brute(x, z):
+    def brute(x, z, only=None):
         px, pz = list(x), list(z)
         if (px[0], pz[0]) != (px[-1], pz[-1]):
             px.append(px[0])
@@ -143,7 +144,7 @@ def test_self_intersection_test_has_bounded_memory_and_agrees_with_all_pairs():
         n = len(px) - 1
         for i in range(n):
             for j in range(i + 2, n):
-                if i == 0 and j == n - 1:
+                if (i == 0 and j == n - 1) or (only is not None and (i, j) != only):
                     continue
                 dxi, dzi = px[i + 1] - px[i], pz[i + 1] - pz[i]
                 dxj, dzj = px[j + 1] - px[j], pz[j + 1] - pz[j]
@@ -162,7 +163,9 @@ def test_self_intersection_test_has_bounded_memory_and_agrees_with_all_pairs():
         n = int(rng.integers(4, 30))
         x, z = rng.random(n), rng.random(n)
         hit = first_self_intersection(x, z)
-        assert (hit[:2] if hit else None) == brute(x, z)
+        assert (hit is None) == (brute(x, z) is None)
+        if hit is not None:
+            assert brute(x, z, only=hit[:2]) == hit[:2]
     t = np.linspace(0.0, 2.0 * np.pi, 12_000)
     x, z = 0.5 + 0.5 * np.cos(t), 0.06 * np.sin(t)
     tracemalloc.start()

@@ -309,14 +309,14 @@ _PAIR_CHUNK = 1 << 20
 
 
 def first_self_intersection(x: np.ndarray, z: np.ndarray):
-    """First pair (smallest i, then j) of non-adjacent crossing segments of the polyline, or
-    None.
+    """A pair of non-adjacent crossing segments of the polyline, or None.
 
-    Returns ``(i, j, x_cross, z_cross)``; segment k joins points k and k+1. The closing segment
-    (last point to first) is included when the trailing edge is open. Only pairs whose x
-    extents overlap are tested (segments sorted by their smallest x), a chunk of pairs at a
-    time: an airfoil has about two segments at each x, so the work grows as N log N and the
-    memory stays bounded for any N.
+    Returns ``(i, j, x_cross, z_cross)`` with i < j; segment k joins points k and k+1. The
+    closing segment (last point to first) is included when the trailing edge is open. Only
+    pairs whose extents overlap along one axis are tested (segments sorted along x or z,
+    whichever gives fewer pairs), a chunk of pairs at a time, stopping at the first chunk with
+    a crossing (its smallest pair is returned): an airfoil has about two segments at each x, so
+    the work grows as N log N and the memory stays bounded for any N.
     """
     px, pz = np.asarray(x, float), np.asarray(z, float)
     if np.hypot(px[0] - px[-1], pz[0] - pz[-1]) > 0:
@@ -324,45 +324,59 @@ def first_self_intersection(x: np.ndarray, z: np.ndarray):
     ax, az, bx, bz = px[:-1], pz[:-1], px[1:], pz[1:]
     n = ax.size
     dx, dz = bx - ax, bz - az
-    xmin, xmax = np.minimum(ax, bx), np.maximum(ax, bx)
-    order = np.argsort(xmin, kind="stable")
-    xmin_s, xmax_s = xmin[order], xmax[order]
-    hi = np.searchsorted(xmin_s, xmax_s, side="right")  # partners: sorted k+1 .. hi-1
-    counts = np.maximum(hi - np.arange(n) - 1, 0)
-    eps = 1e-12
     best = None
-    start = 0
-    while start < n:
-        stop, total = start, 0
-        while stop < n and (total == 0 or total + counts[stop] <= _PAIR_CHUNK):
-            total += counts[stop]
-            stop += 1
-        if total:
-            kk = np.repeat(np.arange(start, stop), counts[start:stop])
-            offs = np.arange(total) - np.repeat(np.cumsum(counts[start:stop]) - counts[start:stop],
-                                                counts[start:stop])
-            mm = kk + 1 + offs
-            i, j = order[kk], order[mm]
-            i, j = np.minimum(i, j), np.maximum(i, j)
-            sel = (j - i >= 2) & ~((i == 0) & (j == n - 1))
-            i, j = i[sel], j[sel]
-            den = dx[i] * dz[j] - dz[i] * dx[j]
-            rx, rz = ax[j] - ax[i], az[j] - az[i]
-            with np.errstate(divide="ignore", invalid="ignore"):
-                s = (rx * dz[j] - rz * dx[j]) / den
-                t = (rx * dz[i] - rz * dx[i]) / den
-            ok = (np.abs(den) > 0) & (s > eps) & (s < 1 - eps) & (t > eps) & (t < 1 - eps)
-            if np.any(ok):
-                key = i[ok].astype(np.int64) * n + j[ok]
-                k = int(np.argmin(key))
-                cand = (int(i[ok][k]), int(j[ok][k]), float(s[ok][k]))
-                if best is None or (cand[0], cand[1]) < (best[0], best[1]):
-                    best = cand
-        start = stop
+    for lo, hi_end in _sweep_axis((np.minimum(ax, bx), np.maximum(ax, bx)),
+                                  (np.minimum(az, bz), np.maximum(az, bz))):
+        order = np.argsort(lo, kind="stable")
+        lo_s, hi_s = lo[order], hi_end[order]
+        hi = np.searchsorted(lo_s, hi_s, side="right")  # partners: sorted k+1 .. hi-1
+        counts = np.maximum(hi - np.arange(n) - 1, 0)
+        start = 0
+        while start < n and best is None:
+            stop, total = start, 0
+            while stop < n and (total == 0 or total + counts[stop] <= _PAIR_CHUNK):
+                total += counts[stop]
+                stop += 1
+            if total:
+                best = _crossing_in_chunk(order, counts, start, stop, total, n,
+                                          ax, az, dx, dz)
+            start = stop
     if best is None:
         return None
     i, j, sk = best
     return i, j, float(ax[i] + sk * dx[i]), float(az[i] + sk * dz[i])
+
+
+def _sweep_axis(x_extent, z_extent):
+    """The (low, high) segment extents along the axis with fewer overlapping pairs."""
+    def pairs(extent):
+        lo, hi = extent
+        lo_s = np.sort(lo)
+        return int(np.sum(np.searchsorted(lo_s, hi, side="right")))
+    return [x_extent] if pairs(x_extent) <= pairs(z_extent) else [z_extent]
+
+
+def _crossing_in_chunk(order, counts, start, stop, total, n, ax, az, dx, dz):
+    """The smallest crossing pair (i, j, s) among the candidate pairs of sorted segments
+    ``start:stop`` (each with its ``counts`` partners after it), or None."""
+    eps = 1e-12
+    c = counts[start:stop]
+    kk = np.repeat(np.arange(start, stop), c)
+    offs = np.arange(total) - np.repeat(np.cumsum(c) - c, c)
+    i, j = order[kk], order[kk + 1 + offs]
+    i, j = np.minimum(i, j), np.maximum(i, j)
+    sel = (j - i >= 2) & ~((i == 0) & (j == n - 1))
+    i, j = i[sel], j[sel]
+    den = dx[i] * dz[j] - dz[i] * dx[j]
+    rx, rz = ax[j] - ax[i], az[j] - az[i]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = (rx * dz[j] - rz * dx[j]) / den
+        t = (rx * dz[i] - rz * dx[i]) / den
+    ok = (np.abs(den) > 0) & (s > eps) & (s < 1 - eps) & (t > eps) & (t < 1 - eps)
+    if not np.any(ok):
+        return None
+    k = int(np.argmin(i[ok].astype(np.int64) * n + j[ok]))
+    return int(i[ok][k]), int(j[ok][k]), float(s[ok][k])
 
 
 def builtin_section_path(name: str) -> Path:
