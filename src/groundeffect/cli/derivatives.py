@@ -96,26 +96,25 @@ def derivatives_command(
 
 
 def _write_vlm_figures(aircraft, result, folder: Path) -> list[str]:
-    """Compute the figure inputs and write the four PNGs; return their paths."""
+    """Compute the figure inputs and write the four PNGs (the report's vortex-lattice figures,
+    drawn by the same function); return their paths."""
     import matplotlib.pyplot as plt
 
     from groundeffect.config import load_aircraft
     from groundeffect.derivatives.vlm_table import figure_data
     from groundeffect.files import OutputSet
-    from groundeffect.report import figures_vlm as F
+    from groundeffect.report.figures_vlm import vlm_figures
 
     d = figure_data(aircraft, result, paper=load_aircraft(None).derivatives)
-    note = "flaps and elevator fixed at the free-air trim"
-    figs = {"fig4_vlm.png": F.plot_fig4(d.fig4, title_note=note),
-            "hs_vs_cl_vlm.png": F.plot_hs_vs_cl(d.hs, title_note=note),
-            "spanwise_loading_vlm.png": F.plot_spanwise_loading(d.loading),
-            "table_A1_vs_vlm.png": F.plot_table_comparison(
-                d.comparison, CL_0=aircraft.parameters.CL_0)}
+    names = {"fig04_vlm_lift_moment": "fig4_vlm.png", "fig04b_vlm_hs_vs_cl": "hs_vs_cl_vlm.png",
+             "vlm_spanwise_loading": "spanwise_loading_vlm.png",
+             "tableA1_vlm_vs_paper": "table_A1_vs_vlm.png"}
+    figs = vlm_figures(d, wing=aircraft.geometry.wing.name, CL_0=aircraft.parameters.CL_0)
     try:
         with OutputSet(folder, flag="--plot") as written:
-            for name, fig in figs.items():
-                fig.savefig(written.path(name), dpi=110)
+            for f in figs:
+                f.figure.savefig(written.path(names[f.key]), dpi=110)
     finally:
-        for fig in figs.values():
-            plt.close(fig)
+        for f in figs:
+            plt.close(f.figure)
     return [str(p) for p in written.written]
