@@ -37,13 +37,13 @@ def test_export_with_plot_and_positional_config(run_cli, tmp_path):
 
 @pytest.mark.parametrize("args, needle", [
     (("--source", "bogus"), "bogus"),
-    (("--gain", "-1"), "gain V_R"),
-    (("--Tv", "nan"), "T_v"),
+    (("--gain", "-1"), "--gain = -1 rad/s^2/m is outside"),
+    (("--Tv", "nan"), "--Tv must be a finite number"),
     (("--touchdown-height", "30"), "touchdown height"),
     (("--name", "../x"), "name"),
     (("--n-heights", "1"), "--n-heights"),
-    (("--glide-deg", "0"), "glide angle"),
-    (("--glide-deg", "45"), "glide angle"),
+    (("--glide-deg", "0"), "--glide-deg = 0 deg is outside"),
+    (("--glide-deg", "45"), "--glide-deg = 45 deg is outside"),
 ])
 def test_export_bad_input_exits_2_and_writes_nothing(run_cli, tmp_path, args, needle):
     out = tmp_path / "jsb"

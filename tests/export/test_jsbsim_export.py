@@ -163,7 +163,9 @@ def test_write_folder_is_all_or_nothing(export, tmp_path, monkeypatch):
         return real(self, *a, **k)
 
     monkeypatch.setattr(type(tmp_path), "write_text", failing)
-    with pytest.raises(OSError):
+    from groundeffect.errors import OutputError
+
+    with pytest.raises(OutputError, match="disk full"):  # the user's to fix: exit 2
         mod.write_jsbsim_folder(export, tmp_path / "fresh")
     assert not (tmp_path / "fresh").exists()
 

@@ -9,8 +9,14 @@ from typing import Annotated, Optional
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config, resolve_config
+from groundeffect.cli.common import (ConfigOption, JsonOption, emit_json, load_config,
+                                     number_flag, output_path, resolve_config)
+from groundeffect.cli.flare import GLIDE_DEG
 from groundeffect.errors import InputError
+from groundeffect.limits import FLARE_HEIGHT, GAIN, T_MAX, TIME_CONSTANT, Bound
+
+#: JSBSim time step: above 0.1 s the integration of the short period fails.
+DT = Bound(0.0, 0.1, unit="s", low_open=True, why="the JSBSim step must be > 0 and at most 0.1 s")
 
 export_app = typer.Typer(help="Export the aircraft model to other tools (JSBSim).",
                          no_args_is_help=True)
@@ -62,13 +68,15 @@ def export_jsbsim_command(
 
     if out is None:
         raise InputError("--out is required: give the folder to write, e.g. --out jsbsim")
-    # the flare-case values are checked where they are used (FlareLaw, FlareInputs)
+    out = output_path("--out", out, folder=True)
+    plot = output_path("--plot", plot, folder=False, suffixes=(".png", ".svg", ".pdf"))
     if n_heights < 2 or n_heights > 5000:
         raise InputError(f"--n-heights must be in 2..5000, got {n_heights}; give e.g. 241")
-    if plot is not None and plot.suffix.lower() not in (".png", ".svg", ".pdf"):
-        raise InputError(f"--plot {plot}: give a .png, .svg or .pdf file name")
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out {out} is a file; give a folder")
+    gain = number_flag("--gain", gain, GAIN, fix="give e.g. --gain 0.03")
+    Tv = number_flag("--Tv", Tv, TIME_CONSTANT, fix="give e.g. --Tv 2")
+    glide_deg = number_flag("--glide-deg", glide_deg, GLIDE_DEG, fix="give e.g. --glide-deg 3")
+    entry_height = number_flag("--entry-height", entry_height, FLARE_HEIGHT)
+    touchdown_height = number_flag("--touchdown-height", touchdown_height, FLARE_HEIGHT)
 
     aircraft = load_config(resolve_config(config_file, config))
     table, _ = derivative_table(aircraft, source=source)
@@ -156,21 +164,17 @@ def fly_jsbsim_command(
 ) -> None:
     """Fly an exported aircraft in JSBSim from its flare entry; print the time history (CSV,
     the columns of `groundeffect flare`'s flare_history.csv) or --json."""
-    from groundeffect.cli.flare import _check, _history_csv, _touchdown_json
+    from groundeffect.cli.flare import _history_csv, _touchdown_json
     from groundeffect.export.jsbsim_run import fly_jsbsim, import_jsbsim
 
     import_jsbsim()
-    _check("--dt", dt, low=0.0, strict=True, unit=" s", example="0.005")
-    if dt > 0.1:
-        raise InputError(f"--dt must be <= 0.1 s, got {dt:g}; give e.g. --dt 0.005")
-    _check("--t-max", t_max, low=0.0, strict=True, unit=" s", example="60")
-    if touchdown_height is not None:
-        _check("--touchdown-height", touchdown_height, low=0.0, strict=True, unit=" m",
-               example="3")
-    if gain is not None:
-        _check("--gain", gain, low=0.0, strict=False, unit=" rad/s^2/m", example="0.03")
-    if Tv is not None:
-        _check("--Tv", Tv, low=0.0, strict=False, unit=" s", example="2")
+    out = output_path("--out", out, folder=False)
+    dt = number_flag("--dt", dt, DT, fix="give e.g. --dt 0.005")
+    t_max = number_flag("--t-max", t_max, T_MAX, fix="give e.g. --t-max 60")
+    touchdown_height = number_flag("--touchdown-height", touchdown_height, FLARE_HEIGHT,
+                                   fix="give e.g. --touchdown-height 3")
+    gain = number_flag("--gain", gain, GAIN, fix="give e.g. --gain 0.03")
+    Tv = number_flag("--Tv", Tv, TIME_CONSTANT, fix="give e.g. --Tv 2")
     if not root.is_dir():
         raise InputError(f"{root} is not a folder; give the --out folder of `groundeffect "
                          "export jsbsim`")

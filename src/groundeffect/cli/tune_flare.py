@@ -9,7 +9,7 @@ from typing import Annotated, Optional
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config
+from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config, output_path
 from groundeffect.cli.flare import _law_help, build_law, parse_law_params
 from groundeffect.errors import InputError
 
@@ -117,7 +117,7 @@ def flare_laws_command(
     from groundeffect.derivatives.sources import derivative_table
     from groundeffect.simulation.law_comparison import flare_law_comparison, summary_of
 
-    out_dir = checked_out_dir(out)
+    out_dir = output_path("--out", out, folder=True)  # before the work
     aircraft = load_config(config)
     table, _ = derivative_table(aircraft, source=source)
     rows = flare_law_comparison(aircraft.parameters, table)
@@ -135,34 +135,23 @@ def flare_laws_command(
         typer.echo(f"wrote {f}")
 
 
-def checked_out_dir(out: Optional[Path]) -> Optional[Path]:
-    """The --out folder, created before the work (an InputError if it cannot be)."""
-    if out is None:
-        return None
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError(f"--out {out}: cannot create the folder ({exc.strerror}); choose "
-                         "another path") from None
-    return out
-
-
 def write_comparison(rows, summaries, out_dir: Path) -> list[str]:
-    """flare_laws.md and the three figures (png and svg) in ``out_dir``."""
+    """flare_laws.md and the three figures (png and svg) in ``out_dir``, all or none."""
     import matplotlib.pyplot as plt
 
-    from groundeffect.files import write_text
-    from groundeffect.report.figures_flare import save_png_svg
+    from groundeffect.files import OutputSet
     from groundeffect.report.figures_flare_laws import (flare_law_table, plot_flare_law_paths,
                                                         plot_roots_vs_height,
                                                         plot_touchdown_vs_glide)
 
-    files = [str(write_text(out_dir / "flare_laws.md", flare_law_table(summaries)))]
-    for stem, plot in (("paths", plot_flare_law_paths), ("touchdown", plot_touchdown_vs_glide),
-                       ("roots", plot_roots_vs_height)):
-        fig = plot(rows)
-        try:
-            files += [str(f) for f in save_png_svg(fig, out_dir / f"flare_laws_{stem}")]
-        finally:
-            plt.close(fig)
-    return files
+    with OutputSet(out_dir, flag="--out") as written:
+        written.path("flare_laws.md").write_text(flare_law_table(summaries), encoding="utf-8")
+        for stem, plot in (("paths", plot_flare_law_paths),
+                           ("touchdown", plot_touchdown_vs_glide),
+                           ("roots", plot_roots_vs_height)):
+            fig = plot(rows)
+            try:
+                written.figure(fig, f"flare_laws_{stem}")
+            finally:
+                plt.close(fig)
+    return [str(p) for p in written.written]
