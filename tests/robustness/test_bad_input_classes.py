@@ -277,6 +277,9 @@ def test_error_messages_quote_an_excerpt_of_a_long_line(tmp_path):
     ("derivatives", "--source", "vlm", "--plot", "/proc/x"),
     ("flare", "--out", "/proc/x"),
     ("streamlines", "naca0012", "--alpha-deg", "2", "--out", "/proc/x.png"),
+    ("export", "jsbsim", "--out", "/proc/x"),
+    ("export", "jsbsim", "--out", "/tmp/never-written", "--plot", "/sys/x.png"),
+    ("flare-laws", "--out", "/proc/x"),
 ])
 def test_outputs_in_system_folders_are_refused(args):
     _refused(*run(*args), "is a system folder")

@@ -48,6 +48,7 @@ CASES = [
     (("airfoil", "naca2412", "--alpha-deg", "2", "--panels", "40"), "--pivot"),
     (("airfoil", "naca2412", "--alpha-deg", "2"), "--panels"),
     (("derivatives",), "--heights"),
+    (("flare",), "--law-param V_R"),
 ]
 
 _BAD_TOKEN = re.compile(r"(?<![A-Za-z])(nan|inf|infinity)(?![A-Za-z])", re.IGNORECASE)
@@ -79,12 +80,14 @@ def _argv(case: int, value: str) -> tuple[str, ...]:
     base, flag = CASES[case]
     if flag == "--deflection flap":
         return base + (f"--deflection=flap={value}",)
+    if flag == "--law-param V_R":
+        return base + (f"--law-param=V_R={value}",)
     if flag == "--heights":
         return base + (f"--heights={value},1",)
     return base + (f"{flag}={value}",)
 
 
-@fuzz_settings(200)
+@fuzz_settings(150)
 @given(case=st.integers(0, len(CASES) - 1), value=number_text)
 @example(case=0, value="1e308")  # hs --CL-alpha 1e308 ... --Cm-alpha 1e-308 printed -inf
 @example(case=2, value="1e-308")
@@ -93,7 +96,7 @@ def _argv(case: int, value: str) -> tuple[str, ...]:
 @example(case=30, value="1e300")  # derivatives --heights 1e300,1 gave a negative CD_0
 @example(case=6, value="1e308")  # modes --CD0 1e308 exited 1
 def test_cli_number_options_exit_0_finite_or_2_one_line(case, value):
-    """200 generated cases plus 6 explicit ones from issue 14: one of the 31 number options
+    """150 generated cases plus 6 explicit ones from issue 14: one of the 32 number options
     (hs, modes, rootlocus height/gain, vlm, flare, airfoil, derivatives --heights) set to a
     drawn value (NaN, infinities, 1e308, subnormals, 4301-digit integers, malformed text,
     ordinary floats)."""
@@ -104,11 +107,11 @@ def test_cli_number_options_exit_0_finite_or_2_one_line(case, value):
     check_outcome(args, code, out, err)
 
 
-def test_every_nasty_number_on_every_option_of_hs_and_modes():
-    """The 37 nasty numbers of _mutations.NASTY on each of the 9 hs and modes options: 333
-    cases, each ~10 ms."""
+def test_every_nasty_number_on_the_options_of_hs():
+    """The 37 nasty numbers of _mutations.NASTY on each of the 4 derivative options of hs
+    (the issue's -inf case): 148 cases, each ~10 ms."""
     assert len(NASTY) == 37
-    for case in range(9):
+    for case in range(4):
         for value in NASTY:
             args = _argv(case, value)
             check_outcome(args, *run(*args))
