@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 import numbers
 
-from groundeffect.errors import InputError
+from groundeffect.errors import ConfigError, InputError
 
 #: Longest excerpt of a user's line or value quoted in an error message [characters].
 EXCERPT_CHARS = 60
@@ -82,3 +82,16 @@ def parse_number(value, name: str, bound=None, *, fix: str = "") -> float | int:
         raise InputError(f"{name} = {v:g}{u} is outside {lb}{bound.low:g}, {bound.high:g}{rb}{u}"
                          f"{why}{hint}")
     return int(v) if bound.integer else v
+
+
+def typed_number(where: str, value, bound=None) -> float:
+    """A typed value of a configuration file (TOML) through :func:`parse_number`; a string is
+    not a number here, even "1.8". Raises :class:`ConfigError` starting with ``where`` (the
+    file and key)."""
+    if isinstance(value, str):
+        raise ConfigError(f"{where} must be a number, got the string {excerpt(value)}; write "
+                          "it without quotes")
+    try:
+        return float(parse_number(value, where, bound))
+    except InputError as exc:
+        raise ConfigError(str(exc)) from None

@@ -46,7 +46,7 @@ from groundeffect.files import is_regular_file
 from groundeffect.geometry.airfoil import load_section
 from groundeffect.geometry.planform import (SPACINGS, AircraftGeometry, CamberLine,
                                             ControlSurface, LiftingSurface, WingSection)
-from groundeffect.inputs import excerpt, parse_number
+from groundeffect.inputs import excerpt, typed_number
 from groundeffect.limits import (ANGLE_DEG, AREA, H_CG, LENGTH, N_CHORD, N_SPAN,
                                  POSITIVE_LENGTH, Bound)
 
@@ -70,15 +70,8 @@ def _where(path, key: str) -> str:
 
 
 def _num(path, key: str, value: Any, bound: Bound = LENGTH) -> float:
-    """A number of the file through the one number parser, refused with the file and key.
-    TOML types its values: a string is not a number here, even "1.8"."""
-    if isinstance(value, str):
-        raise ConfigError(f"{_where(path, key)} must be a number, got the string "
-                          f"{excerpt(value)}; write it without quotes")
-    try:
-        return float(parse_number(value, _where(path, key), bound))
-    except InputError as exc:
-        raise ConfigError(str(exc)) from None
+    """A number of the file through the one number parser (see :func:`typed_number`)."""
+    return typed_number(_where(path, key), value, bound)
 
 
 def _angle(path, key: str, value: Any) -> float:

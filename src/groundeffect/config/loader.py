@@ -54,7 +54,7 @@ from groundeffect.files import read_text_file, show_path
 from groundeffect.limits import (ASPECT_RATIO, CD_TRIM, CL_TRIM, DENSITY, DERIVATIVE, GRAVITY,
                                  L_Y, POSITIVE_LENGTH, STATIC_MARGIN, TAIL_VOLUME, WING_LOADING,
                                  Z, Bound)
-from groundeffect.inputs import excerpt, parse_number
+from groundeffect.inputs import excerpt, typed_number
 
 DEFAULT_CONFIG_NAME = "paper_aircraft.toml"
 
@@ -84,15 +84,8 @@ def _where(path: Path | str, key: str) -> str:
 
 
 def _number(path, key: str, value: Any, bound: Bound | None = None) -> float:
-    """A number of the file through the one number parser, refused with the file and key.
-    TOML types its values: a string is not a number here, even "1.8"."""
-    if isinstance(value, str):
-        raise ConfigError(f"{_where(path, key)} must be a number, got the string "
-                          f"{excerpt(value)}; write it without quotes")
-    try:
-        return float(parse_number(value, _where(path, key), bound))
-    except InputError as exc:
-        raise ConfigError(str(exc)) from None
+    """A number of the file through the one number parser (see :func:`typed_number`)."""
+    return typed_number(_where(path, key), value, bound)
 
 
 def _table(path, data: dict, name: str, *, required: bool) -> dict:
