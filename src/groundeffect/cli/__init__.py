@@ -59,6 +59,7 @@ from groundeffect.cli import tune_flare as _tune_flare  # noqa: E402,F401
 from groundeffect.cli import airfoil as _airfoil  # noqa: E402,F401
 from groundeffect.cli import config as _config  # noqa: E402,F401
 from groundeffect.cli import export as _export  # noqa: E402,F401
+from groundeffect.cli import sweep as _sweep  # noqa: E402,F401
 
 
 #: Longest error line printed [characters]; messages quote short excerpts, this is the net.
