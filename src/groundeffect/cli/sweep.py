@@ -9,7 +9,7 @@ from typing import Annotated, Optional
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import JsonOption, emit_json
+from groundeffect.cli.common import JsonOption, emit_json, output_path
 
 
 class _Progress:
@@ -85,6 +85,7 @@ def sweep_command(
     from groundeffect.sweeps.runner import check_out_folder, run_sweep
     from groundeffect.sweeps.spec import load_sweep
 
+    out = output_path("--out", out, folder=True)  # before the work
     spec = load_sweep(sweep_file)
     if scheduler is not None and workers != 1:
         raise InputError("--workers is for the local pool; with --scheduler the Dask cluster's "
@@ -138,7 +139,9 @@ def _stable_cases(spec, result) -> list[dict]:
 
 
 def _write_maps(spec, result) -> list[Path]:
-    from groundeffect.report.figures_stability import save_png_svg
+    import matplotlib.pyplot as plt
+
+    from groundeffect.files import OutputSet
     from groundeffect.report.figures_sweep import plot_sweep_maps
     from groundeffect.sweeps.maps import sweep_map
 
@@ -151,4 +154,9 @@ def _write_maps(spec, result) -> list[Path]:
     m = sweep_map(result.rows, x=x, y=y, z=z, parameter_names=names,
                   scattered=spec.sampling == "lhs")
     fig = plot_sweep_maps(m, title=f"{spec.path.name}: {result.n_cases} cases")
-    return save_png_svg(fig, result.folder, "sweep_maps")
+    try:
+        with OutputSet(result.folder, flag="--out") as written:
+            written.figure(fig, "sweep_maps")
+    finally:
+        plt.close(fig)
+    return written.written

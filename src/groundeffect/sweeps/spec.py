@@ -36,6 +36,8 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from groundeffect.errors import ConfigError
+from groundeffect.files import read_text_file
+from groundeffect.inputs import typed_number
 
 SAMPLINGS = ("grid", "lhs")
 OUTPUTS = ("HS", "derivatives", "modes", "P_onset", "touchdown")
@@ -143,15 +145,8 @@ def _where(path: Path, key: str) -> str:
 
 
 def _number(path: Path, key: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ConfigError(f"{_where(path, key)} must be a number, got {value!r}")
-    try:
-        x = float(value)
-    except OverflowError:
-        raise ConfigError(f"{_where(path, key)} = {value} is too large for a float") from None
-    if not math.isfinite(x):
-        raise ConfigError(f"{_where(path, key)} must be finite, got {value!r}")
-    return x
+    """A number of the sweep file through the one number parser (:func:`typed_number`)."""
+    return typed_number(_where(path, key), value)
 
 
 def _count(path: Path, key: str, value: Any, *, low: int, high: int) -> int:
@@ -207,16 +202,9 @@ MAX_FILE_BYTES = 1_000_000
 
 
 def _read_sweep_toml(path: Path) -> dict:
-    if not path.is_file():
-        raise ConfigError(f"{path}: no such sweep file (or not a regular file); check the path")
-    with open(path, "rb") as f:
-        raw = f.read(MAX_FILE_BYTES + 1)
-    if len(raw) > MAX_FILE_BYTES:
-        raise ConfigError(f"{path}: larger than {MAX_FILE_BYTES} bytes; a sweep file is short")
+    text = read_text_file(path, what="sweep file (.toml)", max_bytes=MAX_FILE_BYTES)
     try:
-        return tomllib.loads(raw.decode("utf-8"))
-    except UnicodeDecodeError:
-        raise ConfigError(f"{path}: not a UTF-8 text file; give a TOML sweep file") from None
+        return tomllib.loads(text)
     except (tomllib.TOMLDecodeError, ValueError) as exc:
         raise ConfigError(f"{path}: not valid TOML ({str(exc)[:200]}); fix the syntax") from None
 
