@@ -5,9 +5,8 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import TYPE_CHECKING, Annotated, Optional
 
-import numpy as np
 import typer
 
 from groundeffect.cli import app
@@ -15,6 +14,9 @@ from groundeffect.cli.common import JsonOption, emit_json, output_path, require_
 from groundeffect.errors import InputError
 from groundeffect.limits import ANGLE_DEG, H_OVER_C, X_OVER_C, Bound
 from groundeffect.inputs import excerpt, parse_number
+
+if TYPE_CHECKING:  # pragma: no cover
+    import numpy as np
 
 MAX_ANGLES = 721
 #: Step of an --alpha-deg range [deg]: within +-180 (the span of the angles).
@@ -33,6 +35,8 @@ PanelsOption = Annotated[int, typer.Option("--panels", help="Number of panels (e
 
 def parse_alpha_deg(text: str) -> np.ndarray:
     """``"4"`` or ``"start:stop:step"`` (stop included when on the grid) -> degrees."""
+    import numpy as np
+
     parts = [p.strip() for p in str(text).split(":")]
     if len(parts) not in (1, 3):
         raise InputError(f"--alpha-deg {excerpt(text)}: a range has three parts start:stop:step, "
@@ -56,6 +60,8 @@ def parse_alpha_deg(text: str) -> np.ndarray:
 
 def _check_common(alpha_deg: np.ndarray, height: Optional[float], panels: int,
                   pivot: float) -> None:
+    import numpy as np
+
     if np.any(np.abs(alpha_deg) >= 90.0):
         raise InputError(f"--alpha-deg {alpha_deg[np.abs(alpha_deg) >= 90][0]:g} deg: |alpha| "
                          "must be below 90 deg")
@@ -87,6 +93,8 @@ def airfoil_command(
 ) -> None:
     """Inviscid panel solution of a section: C_L (pressure), C_m about c/4, in free air or at
     the height h/c of the pivot above the ground (freestream parallel to the ground)."""
+    import numpy as np
+
     from groundeffect.aero2d.section import section_derivatives, solve_section
     from groundeffect.geometry.airfoil import load_section
 
@@ -150,6 +158,8 @@ def streamlines_command(
     panels: PanelsOption = 120,
 ) -> None:
     """Streamlines around the section and its ground image (paper Fig. 2), written to --out."""
+    import numpy as np
+
     from groundeffect.aero2d.flowfield import flow_field
     from groundeffect.aero2d.section import solve_section
     from groundeffect.files import save_figure

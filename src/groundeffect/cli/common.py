@@ -4,13 +4,12 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated, Any, Optional
+from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from groundeffect.aircraft import Aircraft
-from groundeffect.config import load_aircraft
-from groundeffect.serialize import to_jsonable
+if TYPE_CHECKING:  # pragma: no cover
+    from groundeffect.aircraft import Aircraft
 
 ConfigOption = Annotated[
     Optional[Path],
@@ -23,11 +22,15 @@ JsonOption = Annotated[bool, typer.Option("--json", help="Print one JSON object 
 
 def emit_json(obj: Any) -> None:
     """Print ``obj`` as one JSON object on stdout."""
+    from groundeffect.serialize import to_jsonable
+
     typer.echo(json.dumps(to_jsonable(obj), allow_nan=False))
 
 
 def load_config(path: Optional[Path]) -> Aircraft:
     """The aircraft of ``--config`` (or the embedded default)."""
+    from groundeffect.config import load_aircraft
+
     return load_aircraft(path)
 
 
@@ -52,16 +55,22 @@ def output_path(flag: str, path: Optional[Path], *, folder: bool,
 def require_finite_results(what: str, values: dict[str, Any]) -> None:
     """Refuse to print a result holding NaN or infinity: a :class:`SolverError` naming the
     first such value (the inputs drove the method outside its range)."""
-    import numpy as np
+    import math
 
     from groundeffect.errors import SolverError
 
     for key, v in values.items():
-        try:
-            arr = np.asarray(v, dtype=complex)
-        except (TypeError, ValueError):
-            continue
-        if arr.size and not np.all(np.isfinite(arr)):
+        if isinstance(v, (int, float)):  # Python numbers: no numpy (``hs`` starts without it)
+            finite = math.isfinite(v)
+        else:
+            import numpy as np
+
+            try:
+                arr = np.asarray(v, dtype=complex)
+            except (TypeError, ValueError):
+                continue
+            finite = not arr.size or bool(np.all(np.isfinite(arr)))
+        if not finite:
             raise SolverError(f"{what}: {key} is not finite (the inputs drive the method outside "
                               "its range); give values nearer those of an aircraft")
 

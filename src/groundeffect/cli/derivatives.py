@@ -2,17 +2,15 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated, Optional
 
-import numpy as np
 import typer
 
 from groundeffect.cli import app
 from groundeffect.cli.common import (ConfigOption, JsonOption, emit_json, load_config,
                                      output_path, resolve_config)
-from groundeffect.derivatives.sources import derivative_table
-from groundeffect.derivatives.table import DERIVATIVE_NAMES
 from groundeffect.errors import InputError
 from groundeffect.limits import Z
 from groundeffect.inputs import parse_number
@@ -53,6 +51,11 @@ def derivatives_command(
     json: JsonOption = False,
 ) -> None:
     """Derivative table vs height z = H/c_bar (alpha derivatives per rad), with HS (Eq. 4)."""
+    import numpy as np
+
+    from groundeffect.derivatives.sources import derivative_table
+    from groundeffect.derivatives.table import DERIVATIVE_NAMES
+
     plot = output_path("--plot", plot, folder=True)
     if plot is not None and source != "vlm":
         raise InputError("--plot draws the vortex-lattice figures; give --source vlm")

@@ -5,26 +5,20 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import TYPE_CHECKING, Annotated, Optional
 
-import numpy as np
 import typer
 
 from groundeffect.cli import app
 from groundeffect.cli.common import (ConfigOption, JsonOption, emit_json, load_config,
                                      number_flag, output_path, require_finite_results)
 from groundeffect.derivatives import height_stability
-from groundeffect.derivatives.table import DerivativeTable
-from groundeffect.dynamics.linear import (POLYNOMIAL_VARIANTS, characteristic_polynomial,
-                                          polynomial_roots)
-from groundeffect.dynamics.modes import identify_modes
 from groundeffect.errors import InputError
-from groundeffect.flare.closed_loop import build_closed_loop
-from groundeffect.flare.law import FlareLaw
 from groundeffect.inputs import excerpt
-from groundeffect.flare.root_locus import (P_unstable_below_z, closed_loop_modes,
-                                           root_locus_gain, root_locus_height)
 from groundeffect.limits import CD_TRIM, DERIVATIVE, GAIN, LOCUS_POINTS, TIME_CONSTANT, Z
+
+if TYPE_CHECKING:  # pragma: no cover
+    from groundeffect.derivatives.table import DerivativeTable
 
 
 @app.command("hs")
@@ -123,6 +117,13 @@ def modes_command(
     json: JsonOption = False,
 ) -> None:
     """Characteristic polynomial, roots and modes (alpha, P, aperiodic) at one height."""
+    from groundeffect.dynamics.linear import (POLYNOMIAL_VARIANTS, characteristic_polynomial,
+                                              polynomial_roots)
+    from groundeffect.dynamics.modes import identify_modes
+    from groundeffect.flare.closed_loop import build_closed_loop
+    from groundeffect.flare.law import FlareLaw
+    from groundeffect.flare.root_locus import closed_loop_modes
+
     if variant not in POLYNOMIAL_VARIANTS:
         raise InputError(f"--variant {excerpt(variant)} is unknown; use one of "
                          f"{', '.join(POLYNOMIAL_VARIANTS)}")
@@ -210,6 +211,11 @@ def rootlocus_height_command(
     json: JsonOption = False,
 ) -> None:
     """Open-loop roots as z goes from --z-start down to --z-end; P_unstable_below_z root-found."""
+    import numpy as np
+
+    from groundeffect.derivatives.table import DerivativeTable
+    from groundeffect.flare.root_locus import P_unstable_below_z, root_locus_height
+
     out = output_path("--out", out, folder=True)
     z_start = number_flag("--z-start", z_start, Z)
     z_end = number_flag("--z-end", z_end, Z)
@@ -250,6 +256,8 @@ def rootlocus_height_command(
 def _P_line(locus, z_P) -> str:
     """The P-stability line; without a crossing, say whether P is unstable at the range's top
     (the crossing is then above the range) or stable throughout."""
+    import numpy as np
+
     if z_P is not None:
         return f"P mode unstable below z = {z_P:.4f}"
     top = int(np.argmax(locus.parameter))
@@ -272,6 +280,9 @@ def rootlocus_gain_command(
     json: JsonOption = False,
 ) -> None:
     """Closed-loop roots as V_R goes from 0 to --gain-max at T_v; thresholds root-found."""
+    from groundeffect.flare.law import FlareLaw
+    from groundeffect.flare.root_locus import root_locus_gain
+
     out = output_path("--out", out, folder=True)
     Tv = number_flag("--Tv", Tv, TIME_CONSTANT)
     gain_max = number_flag("--gain-max", gain_max, GAIN)

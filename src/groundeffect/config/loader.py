@@ -33,7 +33,6 @@ and the fix (:class:`ConfigError`).
 
 from __future__ import annotations
 
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -47,6 +46,7 @@ import numpy as np
 from groundeffect.aircraft import Aircraft, AircraftParameters
 from groundeffect.config.avl import load_avl_aircraft
 from groundeffect.config.geometry import parse_geometry
+from groundeffect.config.paths import DEFAULT_CONFIG_NAME, default_config_path  # noqa: F401
 from groundeffect.conventions import G_STANDARD
 from groundeffect.derivatives.table import DERIVATIVE_NAMES, DerivativeTable
 from groundeffect.errors import ConfigError, InputError
@@ -55,8 +55,6 @@ from groundeffect.limits import (ASPECT_RATIO, CD_TRIM, CL_TRIM, DENSITY, DERIVA
                                  L_Y, POSITIVE_LENGTH, STATIC_MARGIN, TAIL_VOLUME, WING_LOADING,
                                  Z, Bound)
 from groundeffect.inputs import excerpt, typed_number
-
-DEFAULT_CONFIG_NAME = "paper_aircraft.toml"
 
 _AIRCRAFT_KEYS = {
     "name": "name", "wing_loading_N_m2": "wing_loading", "c_bar_m": "c_bar",
@@ -72,11 +70,6 @@ _ALPHA0 = Bound(-90.0, 90.0, unit="deg", low_open=True, high_open=True,
                 why="|alpha_0| must be below 90 deg")
 _TABLE_BOUNDS = {"CL_0": CL_TRIM, "CD_0": CD_TRIM, "alpha_0_deg": _ALPHA0}
 _OWN_TABLES = {"aircraft", "trim", "atmosphere", "derivatives"}
-
-
-def default_config_path() -> Path:
-    """Path of the embedded default configuration (the paper's aircraft)."""
-    return Path(str(resources.files("groundeffect") / "data" / DEFAULT_CONFIG_NAME))
 
 
 def _where(path: Path | str, key: str) -> str:

@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from groundeffect.errors import InputError, OutputError
-from groundeffect.files import check_output_path, save_figure, show_path, write_text
+from groundeffect.files import check_output_path, show_path, write_text
 
 #: Tables longer than this are folded in a <details> element on the page.
 LONG_TABLE_ROWS = 30
@@ -253,14 +253,16 @@ def check_report_target(out) -> Path:
 def _build(result, folder: Path) -> list[str]:
     import matplotlib.pyplot as plt
 
+    from groundeffect.report.save import save_png_svg
+
     images: dict[str, bytes] = {}
     files: list[str] = []
-    for f in result.figures:
-        try:
-            save_figure(f.figure, folder / f"{f.key}.png", dpi=110, bbox_inches="tight")
-            save_figure(f.figure, folder / f"{f.key}.svg", bbox_inches="tight")
-        finally:
+    try:
+        save_png_svg([(f.key, f.figure) for f in result.figures], folder)
+    finally:
+        for f in result.figures:
             plt.close(f.figure)
+    for f in result.figures:
         images[f.key] = (folder / f"{f.key}.png").read_bytes()
         files += [f"{f.key}.png", f"{f.key}.svg"]
     for t in result.tables:
