@@ -413,9 +413,9 @@ def test_numpy_warnings_never_reach_stderr(monkeypatch):
     def noisy(**values):
         return float(np.float64(1e308) * 10.0)  # overflow: a RuntimeWarning and inf
 
-    import groundeffect.cli.stability as stability
+    import groundeffect.derivatives as derivatives  # hs imports it from there when it runs
 
-    monkeypatch.setattr(stability, "height_stability", noisy)
+    monkeypatch.setattr(derivatives, "height_stability", noisy)
     code, out, err = run("hs", "--CL-alpha", "1", "--CL-z", "1", "--Cm-z", "1",
                          "--Cm-alpha", "-1")
     _refused(code, out, err, "HS is not finite")

@@ -58,6 +58,7 @@ from groundeffect.cli import flare as _flare  # noqa: E402,F401
 from groundeffect.cli import tune_flare as _tune_flare  # noqa: E402,F401
 from groundeffect.cli import airfoil as _airfoil  # noqa: E402,F401
 from groundeffect.cli import config as _config  # noqa: E402,F401
+from groundeffect.cli import criteria as _criteria  # noqa: E402,F401
 from groundeffect.cli import export as _export  # noqa: E402,F401
 from groundeffect.cli import sweep as _sweep  # noqa: E402,F401
 

@@ -2,35 +2,15 @@
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import (ConfigOption, JsonOption, emit_json, load_config,
-                                     output_path, resolve_config)
+from groundeffect.cli.common import (ConfigOption, JsonOption, console, emit_json, load_config,
+                                     output_path, parse_heights, resolve_config)
 from groundeffect.errors import InputError
-from groundeffect.limits import Z
-from groundeffect.inputs import parse_number
-
-
-#: Most heights of one table (each costs a trim and lattice solves).
-MAX_HEIGHTS = 50
-
-
-def parse_heights(text: str) -> list[float]:
-    """Parse ``"10,5,2,1,0.5"`` into floats (each through the one number parser, within
-    :data:`groundeffect.limits.Z`), with a clear error."""
-    items = [v for v in str(text).split(",") if v.strip()]
-    if not items:
-        raise InputError("--heights is empty; write e.g. --heights 10,5,2,1,0.5")
-    if len(items) > MAX_HEIGHTS:
-        raise InputError(f"--heights gives {len(items)} heights; at most {MAX_HEIGHTS}")
-    return [float(parse_number(v, "--heights: a height z = H/c_bar", Z,
-                               fix="write e.g. --heights 10,5,2,1,0.5")) for v in items]
-
 
 @app.command("derivatives")
 def derivatives_command(
@@ -79,21 +59,25 @@ def derivatives_command(
     source_name = table.source if table is not None else "vortex lattice (one height)"
     method = table.method if table is not None else None
     if json:
-        out = {**data, "source": source_name, "interpolation": method}
+        out = {**data, "source": source_name, "interpolation": method,
+               "alpha_0_rad": data["alpha_0"],
+               "alpha_0_deg": [None if v is None else float(np.degrees(v))
+                               for v in data["alpha_0"]]}
         if plot is not None:
             out["files"] = files
         emit_json(out)
         return
-    from rich.console import Console
     from rich.table import Table
 
     t = Table(title=f"Derivatives ({source_name or 'table'})")
     t.add_column("derivative")
     for zk in data["z"]:
         t.add_column(f"z = {zk:g}", justify="right")
-    for name in DERIVATIVE_NAMES + ("HS",):
+    for name in DERIVATIVE_NAMES + ("HS", "CL_0", "CD_0"):
         t.add_row(name, *(f"{v:.4g}" for v in data[name]))
-    Console().print(t)
+    t.add_row("alpha_0 \\[deg]", *("-" if v is None else f"{np.degrees(v):.3f}"
+                                 for v in data["alpha_0"]))
+    console().print(t)
     for f in files:
         typer.echo(f"wrote {f}")
 
