@@ -110,17 +110,14 @@ def warn(message: str) -> None:
 
 def command_height(aircraft, height: Optional[float], flag: str = "--height") -> float:
     """``height`` if given, else the configuration's ``cruise_z``, else an InputError."""
-    from groundeffect.validation import require_finite
+    from groundeffect.limits import Z
 
     if height is None:
         if aircraft.cruise_z is None:
             raise InputError(f"give {flag} Z (z = H/c_bar), or add cruise_z = Z to the "
                              "configuration's [aircraft] table")
         return float(aircraft.cruise_z)
-    require_finite(flag, height, fix="give a height z = H/c_bar > 0")
-    if height <= 0:
-        raise InputError(f"{flag} {height:g}: a height z = H/c_bar must be > 0")
-    return float(height)
+    return float(number_flag(flag, height, Z, fix="give a height z = H/c_bar"))
 
 
 def craft_derivatives_for(aircraft, heights, *, source: Optional[str], no_cache: bool,

@@ -11,7 +11,7 @@ from groundeffect.cli import app
 from groundeffect.cli.common import (ConfigOption, ExtrapolateOption, JsonOption,
                                      NoCacheOption, SourceOption, console,
                                      craft_derivatives_for, emit_json, load_config,
-                                     parse_heights, resolve_config)
+                                     output_path, parse_heights, resolve_config)
 
 SIGN_CONVENTION = ("x from the c.g., + aft, fractions of c_bar; x_alpha = -C_malpha/C_Lalpha, "
                    "x_z = -C_mz/C_Lz; Irodov margin x_z - x_alpha < 0 is 'stable' if C_Lz < 0 "
@@ -52,6 +52,7 @@ def criteria_command(
     Irodov's margin, HS and the c.g. band, vs height."""
     from groundeffect.craft.criteria import height_criteria
 
+    out = output_path("--out", out, folder=True)  # before the work
     aircraft = load_config(resolve_config(config_file, config))
     zs = parse_heights(heights) if heights is not None else default_heights(aircraft, source)
     craft = craft_derivatives_for(aircraft, zs, source=source, no_cache=no_cache,
@@ -59,17 +60,19 @@ def criteria_command(
     rows = height_criteria(aircraft, craft)
     files: list[str] = []
     if out is not None:
+        import matplotlib.pyplot as plt
+
+        from groundeffect.files import OutputSet
         from groundeffect.report.figures_criteria import plot_criteria
-        from groundeffect.report.figures_stability import save_png_svg
 
-        if out.exists() and not out.is_dir():
-            from groundeffect.errors import InputError
-
-            raise InputError(f"--out {out} is a file; give a folder for the figure")
-        out.mkdir(parents=True, exist_ok=True)
         fig = plot_criteria(rows, title=f"{aircraft.name}: trim and WIG criteria vs height "
                                         f"(source {craft.source})")
-        files = [str(p) for p in save_png_svg(fig, out, "criteria")]
+        try:
+            with OutputSet(out, flag="--out") as written:
+                written.figure(fig, "criteria")
+        finally:
+            plt.close(fig)
+        files = [str(p) for p in written.written]
     disagree = [r for r in rows if r.failed_premise is not None]
     if json:
         emit_json({"source": craft.source, "extrapolated": list(craft.extrapolated),

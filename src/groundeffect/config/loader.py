@@ -190,8 +190,7 @@ def parse_aircraft(data: dict, *, path: Path | str = "<config>") -> Aircraft:
     """Build an :class:`Aircraft` from an already-parsed TOML mapping."""
     params = _parse_parameters(path, data)
     cruise = data["aircraft"].get("cruise_z")
-    cruise_z = None if cruise is None else _number(path, "aircraft.cruise_z", cruise,
-                                                   positive=True)
+    cruise_z = None if cruise is None else _number(path, "aircraft.cruise_z", cruise, Z)
     table = _parse_derivatives(path, data, params)
     geometry = _parse_geometry(path, data)
     return Aircraft(parameters=params, derivatives=table, geometry=geometry,
