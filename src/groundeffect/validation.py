@@ -72,3 +72,4 @@ def as_finite_array(name: str, values: Iterable[float] | np.ndarray, *, ndim: in
         raise InputError(f"{name} must be a {ndim}-D array, got shape {arr.shape}")
     require_finite(name, arr)
     return arr
+

@@ -49,7 +49,7 @@ def test_flare_law_param_changes_the_law(run_cli):
 @pytest.mark.parametrize("args, needle", [
     (("flare", "--law", "pid"), "--law 'pid' is unknown"),
     (("flare", "--law", "lqr", "--law-param", "k_H"), "NAME=VALUE"),
-    (("flare", "--law", "lqr", "--law-param", "u_scale=nan"), "NAME=VALUE"),
+    (("flare", "--law", "lqr", "--law-param", "u_scale=nan"), "--law-param 'u_scale' must be a finite number"),
     (("flare", "--law", "lqr", "--law-param", "V_R=1"), "no parameter V_R"),
     (("flare", "--law", "attitude", "--law-param", "k_q=-1"), "k_q must be >= 0"),
     (("tune-flare", "--max-evaluations", "0"), "--max-evaluations must be between"),

@@ -36,6 +36,47 @@ def load_config(path: Optional[Path]) -> Aircraft:
     return load_aircraft(path)
 
 
+def number_flag(flag: str, value, bound, *, fix: str = ""):
+    """A flag's number through the one number parser (the loaders' too): finite, within
+    ``bound`` (:mod:`groundeffect.limits`); ``None`` passes (an omitted option)."""
+    from groundeffect.inputs import parse_number
+
+    return None if value is None else parse_number(value, flag, bound, fix=fix)
+
+
+def output_path(flag: str, path: Optional[Path], *, folder: bool,
+                suffixes: tuple[str, ...] = ()) -> Optional[Path]:
+    """Check an output path (``--out``, ``--plot``, ``--vtk``) before any work; ``None``
+    passes. See :func:`groundeffect.files.check_output_path`."""
+    from groundeffect.files import check_output_path
+
+    return None if path is None else check_output_path(path, flag=flag, folder=folder,
+                                                       suffixes=suffixes)
+
+
+def require_finite_results(what: str, values: dict[str, Any]) -> None:
+    """Refuse to print a result holding NaN or infinity: a :class:`SolverError` naming the
+    first such value (the inputs drove the method outside its range)."""
+    import math
+
+    from groundeffect.errors import SolverError
+
+    for key, v in values.items():
+        if isinstance(v, (int, float)):  # Python numbers: no numpy (``hs`` starts without it)
+            finite = math.isfinite(v)
+        else:
+            import numpy as np
+
+            try:
+                arr = np.asarray(v, dtype=complex)
+            except (TypeError, ValueError):
+                continue
+            finite = not arr.size or bool(np.all(np.isfinite(arr)))
+        if not finite:
+            raise SolverError(f"{what}: {key} is not finite (the inputs drive the method outside "
+                              "its range); give values nearer those of an aircraft")
+
+
 def resolve_config(positional: Optional[Path], option: Optional[Path]) -> Optional[Path]:
     """Merge a positional CONFIG argument and ``--config``; both given must agree."""
     from groundeffect.errors import InputError
@@ -69,17 +110,14 @@ def warn(message: str) -> None:
 
 def command_height(aircraft, height: Optional[float], flag: str = "--height") -> float:
     """``height`` if given, else the configuration's ``cruise_z``, else an InputError."""
-    from groundeffect.validation import require_finite
+    from groundeffect.limits import Z
 
     if height is None:
         if aircraft.cruise_z is None:
             raise InputError(f"give {flag} Z (z = H/c_bar), or add cruise_z = Z to the "
                              "configuration's [aircraft] table")
         return float(aircraft.cruise_z)
-    require_finite(flag, height, fix="give a height z = H/c_bar > 0")
-    if height <= 0:
-        raise InputError(f"{flag} {height:g}: a height z = H/c_bar must be > 0")
-    return float(height)
+    return float(number_flag(flag, height, Z, fix="give a height z = H/c_bar"))
 
 
 def craft_derivatives_for(aircraft, heights, *, source: Optional[str], no_cache: bool,
@@ -111,19 +149,20 @@ def console():
     return Console() if sys.stdout.isatty() else Console(width=1000, soft_wrap=False)
 
 
-def parse_heights(text: str) -> list[float]:
-    """Parse ``"10,5,2,1,0.5"`` into floats, with a clear error."""
-    import math
+#: Most heights of one table (each costs a trim and lattice solves).
+MAX_HEIGHTS = 50
 
-    try:
-        values = [float(v) for v in text.split(",") if v.strip()]
-    except ValueError:
-        raise InputError(f"--heights {text!r} is not a comma-separated list of numbers; write "
-                         "e.g. --heights 10,5,2,1,0.5") from None
-    if not values:
+
+def parse_heights(text: str) -> list[float]:
+    """Parse ``"10,5,2,1,0.5"`` into floats (each through the one number parser, within
+    :data:`groundeffect.limits.Z`), with a clear error."""
+    from groundeffect.inputs import parse_number
+    from groundeffect.limits import Z
+
+    items = [v for v in str(text).split(",") if v.strip()]
+    if not items:
         raise InputError("--heights is empty; write e.g. --heights 10,5,2,1,0.5")
-    for v in values:
-        if not math.isfinite(v) or v <= 0:
-            raise InputError(f"--heights contains {v:g}; heights z = H/c_bar must be finite "
-                             "and > 0")
-    return values
+    if len(items) > MAX_HEIGHTS:
+        raise InputError(f"--heights gives {len(items)} heights; at most {MAX_HEIGHTS}")
+    return [float(parse_number(v, "--heights: a height z = H/c_bar", Z,
+                               fix="write e.g. --heights 10,5,2,1,0.5")) for v in items]

@@ -9,9 +9,8 @@ import typer
 
 from groundeffect.cli import app
 from groundeffect.cli.common import (ConfigOption, JsonOption, console, emit_json, load_config,
-                                     parse_heights, resolve_config)
+                                     output_path, parse_heights, resolve_config)
 from groundeffect.errors import InputError
-
 
 @app.command("derivatives")
 def derivatives_command(
@@ -37,12 +36,13 @@ def derivatives_command(
     from groundeffect.derivatives.sources import derivative_table
     from groundeffect.derivatives.table import DERIVATIVE_NAMES
 
-    aircraft = load_config(resolve_config(config_file, config))
+    plot = output_path("--plot", plot, folder=True)
+    if plot is not None and source != "vlm":
+        raise InputError("--plot draws the vortex-lattice figures; give --source vlm")
     zs = parse_heights(heights) if heights is not None else None
+    aircraft = load_config(resolve_config(config_file, config))
     files: list[str] = []
     if plot is not None:
-        if source != "vlm":
-            raise InputError("--plot draws the vortex-lattice figures; give --source vlm")
         from groundeffect.derivatives.vlm_table import solve_vlm_derivatives
 
         result = solve_vlm_derivatives(aircraft, heights=zs)
@@ -89,20 +89,19 @@ def _write_vlm_figures(aircraft, result, folder: Path) -> list[str]:
 
     from groundeffect.config import load_aircraft
     from groundeffect.derivatives.vlm_table import figure_data
-    from groundeffect.files import save_figure
+    from groundeffect.files import OutputSet
     from groundeffect.report.figures_vlm import vlm_figures
 
-    if folder.exists() and not folder.is_dir():
-        raise InputError(f"--plot {folder} is a file; give a folder")
-    folder.mkdir(parents=True, exist_ok=True)
     d = figure_data(aircraft, result, paper=load_aircraft(None).derivatives)
     names = {"fig04_vlm_lift_moment": "fig4_vlm.png", "fig04b_vlm_hs_vs_cl": "hs_vs_cl_vlm.png",
              "vlm_spanwise_loading": "spanwise_loading_vlm.png",
              "tableA1_vlm_vs_paper": "table_A1_vs_vlm.png"}
-    out = []
-    for f in vlm_figures(d, wing=aircraft.geometry.wing.name, CL_0=aircraft.parameters.CL_0):
-        try:
-            out.append(str(save_figure(f.figure, folder / names[f.key], dpi=110)))
-        finally:
+    figs = vlm_figures(d, wing=aircraft.geometry.wing.name, CL_0=aircraft.parameters.CL_0)
+    try:
+        with OutputSet(folder, flag="--plot") as written:
+            for f in figs:
+                f.figure.savefig(written.path(names[f.key]), dpi=110)
+    finally:
+        for f in figs:
             plt.close(f.figure)
-    return out
+    return [str(p) for p in written.written]

@@ -10,19 +10,25 @@ import typer
 
 from groundeffect.cli import app
 from groundeffect.cli.common import (ConfigOption, JsonOption, NoCacheOption,
-                                     craft_derivatives_for, emit_json, load_config)
+                                     craft_derivatives_for, emit_json, load_config,
+                                     number_flag, output_path)
 from groundeffect.errors import InputError
+from groundeffect.inputs import excerpt, parse_number
+from groundeffect.limits import FLARE_HEIGHT, GAIN, T_MAX, TIME_CONSTANT, Bound
+
+#: Entry glide: descending, at most 30 deg (the flare law's exponential is tangent to it).
+GLIDE_DEG = Bound(0.0, 30.0, unit="deg", low_open=True, why="a glide descends at more than 0 "
+                                                             "and at most 30 deg")
+
+#: A flare law's tunable parameter: the paper law's by their own bounds, any other within
+#: +-1e6 (gains and time constants of the laws are O(0.01-100)).
+LAW_PARAM = Bound(-1e6, 1e6, why="a flare-law parameter must be within +-1e6")
+_LAW_PARAM_BOUNDS = {"V_R": GAIN, "T_v": TIME_CONSTANT}
 
 
-def _check(flag: str, value: float, *, low: float, strict: bool, unit: str, example: str) -> float:
-    """Flag values: finite and above ``low`` (strictly if ``strict``)."""
-    if not math.isfinite(value):
-        raise InputError(f"{flag} must be a finite number, got {value}; give e.g. {flag} {example}")
-    if (value <= low) if strict else (value < low):
-        rel = ">" if strict else ">="
-        raise InputError(f"{flag} must be {rel} {low:g}{unit}, got {value:g}; give e.g. "
-                         f"{flag} {example}")
-    return value
+def _cell(value: float, width: int, spec: str) -> str:
+    """A table cell: the number, or "-" where there is none (NaN: no touchdown)."""
+    return f"{value:{width}{spec}}" if math.isfinite(value) else f"{'-':>{width}}"
 
 
 def _touchdown_json(td, *, pitch_deg: float) -> dict:
@@ -41,14 +47,13 @@ def parse_law_params(items: Optional[list[str]]) -> dict[str, float]:
     out: dict[str, float] = {}
     for item in items or []:
         name, sep, value = item.partition("=")
-        try:
-            v = float(value) if sep else float("nan")
-        except ValueError:
-            v = float("nan")
-        if not sep or not name.strip() or not math.isfinite(v):
-            raise InputError(f"--law-param {item!r} must be NAME=VALUE with a finite number, "
-                             "e.g. --law-param V_R=0.05")
-        out[name.strip()] = v
+        if not sep or not name.strip():
+            raise InputError(f"--law-param {excerpt(item)} must be NAME=VALUE with a finite "
+                             "number, e.g. --law-param V_R=0.05")
+        name = name.strip()
+        out[name] = float(parse_number(value, f"--law-param {excerpt(name)}",
+                                       _LAW_PARAM_BOUNDS.get(name, LAW_PARAM),
+                                       fix="e.g. --law-param V_R=0.05"))
     return out
 
 
@@ -111,20 +116,18 @@ def flare_command(
     from groundeffect.flare.law import LAW_NAMES
     from groundeffect.simulation.flare import FlareInputs, simulate_flare
 
+    out = output_path("--out", out, folder=True)
     if law not in LAW_NAMES:
-        raise InputError(f"--law {law!r} is unknown; use one of {', '.join(LAW_NAMES)}")
+        raise InputError(f"--law {excerpt(law)} is unknown; use one of {', '.join(LAW_NAMES)}")
     params = parse_law_params(law_param)
-
-    _check("--gain", gain, low=0.0, strict=False, unit=" rad/s^2/m", example="0.03")
-    _check("--Tv", Tv, low=0.0, strict=False, unit=" s", example="2")
-    _check("--glide-deg", glide_deg, low=0.0, strict=True, unit=" deg", example="3")
-    if glide_deg > 30.0:
-        raise InputError(f"--glide-deg must be <= 30 deg, got {glide_deg:g}; give e.g. "
-                         "--glide-deg 3")
-    _check("--touchdown-height", touchdown_height, low=0.0, strict=True, unit=" m", example="3")
-    _check("--t-max", t_max, low=0.0, strict=True, unit=" s", example="60")
-    if entry_height is not None:
-        _check("--entry-height", entry_height, low=0.0, strict=True, unit=" m", example="17")
+    gain = number_flag("--gain", gain, GAIN, fix="give e.g. --gain 0.03")
+    Tv = number_flag("--Tv", Tv, TIME_CONSTANT, fix="give e.g. --Tv 2")
+    glide_deg = number_flag("--glide-deg", glide_deg, GLIDE_DEG, fix="give e.g. --glide-deg 3")
+    touchdown_height = number_flag("--touchdown-height", touchdown_height, FLARE_HEIGHT,
+                                   fix="give e.g. --touchdown-height 3")
+    t_max = number_flag("--t-max", t_max, T_MAX, fix="give e.g. --t-max 60")
+    entry_height = number_flag("--entry-height", entry_height, FLARE_HEIGHT,
+                               fix="give e.g. --entry-height 17")
 
     aircraft = load_config(config)
     if (source or default_source(aircraft)) == "paper":
@@ -145,22 +148,20 @@ def flare_command(
 
     files: list[str] = []
     if out is not None:
-        from groundeffect.files import write_text
-        from groundeffect.report.figures_flare import plot_fig8, plot_fig9, save_png_svg
+        import matplotlib.pyplot as plt
 
-        try:
-            out.mkdir(parents=True, exist_ok=True)
-        except OSError as exc:
-            raise InputError(f"--out {out}: cannot create the folder ({exc.strerror}); choose "
-                             "another path") from None
-        files.append(str(write_text(out / "flare_history.csv", _history_csv(result.history))))
+        from groundeffect.files import OutputSet
+        from groundeffect.report.figures_flare import plot_fig8, plot_fig9
+
         fig = (plot_fig8 if no_ground_effect else plot_fig9)(result)
         try:
-            files += [str(p) for p in save_png_svg(fig, out / "flare")]
+            with OutputSet(out, flag="--out") as written:
+                written.path("flare_history.csv").write_text(_history_csv(result.history),
+                                                             encoding="utf-8")
+                written.figure(fig, "flare")
         finally:
-            import matplotlib.pyplot as plt
-
             plt.close(fig)
+        files = [str(p) for p in written.written]
 
     td, ideal = result.touchdown, result.ideal.touchdown
     if json:
@@ -188,7 +189,8 @@ def flare_command(
     typer.echo(f"{'':12s}{'time [s]':>10s}{'distance [m]':>14s}{'V_S [m/s]':>11s}"
                f"{'pitch [deg]':>13s}")
     for name, v in (("controlled", td), ("ideal", ideal)):
-        typer.echo(f"{name:12s}{v.time:10.3f}{v.distance:14.1f}{v.sink_rate:11.3f}"
-                   f"{math.degrees(v.pitch):13.2f}")
+        # a run without touchdown (stall, t_max) has no touchdown values: "-", not "nan"
+        typer.echo(f"{name:12s}{_cell(v.time, 10, '.3f')}{_cell(v.distance, 14, '.1f')}"
+                   f"{_cell(v.sink_rate, 11, '.3f')}{_cell(math.degrees(v.pitch), 13, '.2f')}")
     for f in files:
         typer.echo(f"wrote {f}")

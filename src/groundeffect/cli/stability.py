@@ -12,9 +12,11 @@ import typer
 from groundeffect.cli import app
 from groundeffect.cli.common import (ConfigOption, ExtrapolateOption, JsonOption,
                                      NoCacheOption, SourceOption, command_height,
-                                     craft_derivatives_for, emit_json, load_config)
+                                     craft_derivatives_for, emit_json, load_config,
+                                     number_flag, output_path, require_finite_results)
 from groundeffect.errors import InputError
-from groundeffect.validation import require_finite, require_positive
+from groundeffect.inputs import excerpt
+from groundeffect.limits import CD_TRIM, DERIVATIVE, GAIN, LOCUS_POINTS, TIME_CONSTANT, Z
 
 
 @app.command("hs")
@@ -36,7 +38,10 @@ def hs_command(
     """Static height stability HS = C_Lz - (C_mz/C_malpha) C_Lalpha (paper Eq. 4); HS < 0 is stable."""
     from groundeffect.derivatives import height_stability
 
-    given = {"CL_alpha": CL_alpha, "CL_z": CL_z, "Cm_alpha": Cm_alpha, "Cm_z": Cm_z}
+    given = {k: number_flag("--" + k.replace("_", "-"), v, DERIVATIVE)
+             for k, v in (("CL_alpha", CL_alpha), ("CL_z", CL_z), ("Cm_alpha", Cm_alpha),
+                          ("Cm_z", Cm_z))}
+    height = number_flag("--height", height, Z)
     missing = [k for k, v in given.items() if v is None]
     extra: dict = {}
     if missing and (height is not None or config is not None or source is not None):
@@ -56,6 +61,7 @@ def hs_command(
         values = given
         extra = {"z": height}
     hs = height_stability(**values)
+    require_finite_results("hs", {"HS": hs})
     verdict = "stable" if hs < 0 else ("neutral" if hs == 0 else "unstable")
     if json:
         emit_json({**values, **extra, "HS": hs, "stable": bool(hs < 0)})
@@ -72,13 +78,14 @@ def _derivative_set(config, height: Optional[float], CD0: Optional[float],
                     source: Optional[str] = None, *, no_cache: bool = False,
                     extrapolate: bool = False):
     """(aircraft, derivative set, craft derivatives) at ``height`` (default: cruise_z)."""
+    height = number_flag("--height", height, Z, fix="give a height z = H/c_bar inside the table")
+    CD0 = number_flag("--CD0", CD0, CD_TRIM, fix="give the trimmed drag coefficient, e.g. 0.17")
     aircraft = load_config(config)
     z = command_height(aircraft, height)
     craft = craft_derivatives_for(aircraft, [z], source=source, no_cache=no_cache,
                                   extrapolate=extrapolate)
     d = craft.at(z)
     if CD0 is not None:
-        require_positive("--CD0", CD0, fix="give the trimmed drag coefficient, e.g. 0.17")
         d = d.replace(CD_0=float(CD0))
     return aircraft, d, craft
 
@@ -126,8 +133,10 @@ def modes_command(
     from groundeffect.flare.root_locus import closed_loop_modes
 
     if variant not in POLYNOMIAL_VARIANTS:
-        raise InputError(f"--variant {variant!r} is unknown; use one of "
+        raise InputError(f"--variant {excerpt(variant)} is unknown; use one of "
                          f"{', '.join(POLYNOMIAL_VARIANTS)}")
+    gain = number_flag("--gain", gain, GAIN)
+    Tv = number_flag("--Tv", Tv, TIME_CONSTANT)
     aircraft, d, craft = _derivative_set(config, height, CD0, source, no_cache=no_cache,
                                          extrapolate=extrapolate)
     p = aircraft.parameters
@@ -161,6 +170,7 @@ def modes_command(
     out["polynomial"] = list(coeffs)  # highest power of s (per tau) first
     out["roots"] = list(polynomial_roots(coeffs))
     out["modes"] = [m.as_dict() for m in modes]
+    require_finite_results("modes", {"polynomial": out["polynomial"], "roots": out["roots"]})
     if json:
         emit_json(out)
         return
@@ -184,14 +194,18 @@ OutOption = Annotated[Optional[Path], typer.Option(
     "--out", help="Folder for the figure (PNG and SVG); created if missing.")]
 
 
-def _out_dir(out: Optional[Path]) -> Optional[Path]:
-    if out is None:
-        return None
-    out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"--out {out} is a file; give a folder for the figures")
-    out.mkdir(parents=True, exist_ok=True)
-    return out
+def _save_locus_figure(fig, out: Path, stem: str) -> list[Path]:
+    """The figure as PNG and SVG in ``out``, both or neither."""
+    import matplotlib.pyplot as plt
+
+    from groundeffect.files import OutputSet
+
+    try:
+        with OutputSet(out, flag="--out") as files:
+            files.figure(fig, stem)
+    finally:
+        plt.close(fig)
+    return files.written
 
 
 def _threshold_lines(locus, unit: str) -> list[str]:
@@ -219,23 +233,23 @@ def rootlocus_height_command(
     """Open-loop roots as z goes from --z-start down to --z-end; P_unstable_below_z root-found."""
     import numpy as np
 
+    from groundeffect.craft.sets import sweep_heights
     from groundeffect.derivatives.table import DerivativeTable
     from groundeffect.flare.root_locus import P_unstable_below_z, root_locus_height
 
-    from groundeffect.craft.sets import sweep_heights
-
+    out = output_path("--out", out, folder=True)
+    z_start = number_flag("--z-start", z_start, Z)
+    z_end = number_flag("--z-end", z_end, Z)
+    points = number_flag("--points", points, LOCUS_POINTS)
+    CD0 = number_flag("--CD0", CD0, CD_TRIM, fix="give the trimmed drag coefficient, e.g. 0.17")
     aircraft = load_config(config)
     if z_end is None:
         z_end = aircraft.cruise_z if aircraft.cruise_z is not None else 0.5
-    for name, v in (("--z-start", z_start), ("--z-end", z_end)):
-        require_finite(name, v)
-        if v <= 0:
-            raise InputError(f"{name} {v:g}: a height z = H/c_bar must be > 0")
+    z_end = number_flag("--z-end", z_end, Z)  # the cruise height by default
     craft = craft_derivatives_for(aircraft, sweep_heights(z_start, z_end), source=source,
                                   no_cache=no_cache, extrapolate=extrapolate)
     table = craft.table
     if CD0 is not None:
-        require_positive("--CD0", CD0, fix="give the trimmed drag coefficient, e.g. 0.17")
         cols = dict(table.columns)
         cols["CD_0"] = np.full(table.z.size, float(CD0))
         table = DerivativeTable(z=table.z, columns=cols, method=table.method,
@@ -244,11 +258,10 @@ def rootlocus_height_command(
                               n=points, variant=variant, extrapolate=bool(craft.extrapolated))
     z_P = P_unstable_below_z(locus)
     files = []
-    out_dir = _out_dir(out)
-    if out_dir is not None:
-        from groundeffect.report.figures_stability import plot_root_locus_height, save_png_svg
+    if out is not None:
+        from groundeffect.report.figures_stability import plot_root_locus_height
 
-        files = save_png_svg(plot_root_locus_height(locus), out_dir, "fig5_root_locus_height")
+        files = _save_locus_figure(plot_root_locus_height(locus), out, "fig5_root_locus_height")
     if json:
         emit_json({**locus.as_dict(), "P_unstable_below_z": z_P,
                    "CD_0": float(table.columns["CD_0"][0]), "variant": variant,
@@ -301,18 +314,21 @@ def rootlocus_gain_command(
     from groundeffect.flare.law import FlareLaw
     from groundeffect.flare.root_locus import root_locus_gain
 
+    out = output_path("--out", out, folder=True)
+    Tv = number_flag("--Tv", Tv, TIME_CONSTANT)
+    gain_max = number_flag("--gain-max", gain_max, GAIN)
+    points = number_flag("--points", points, LOCUS_POINTS)
     aircraft, d, craft = _derivative_set(config, height, None, source, no_cache=no_cache,
                                          extrapolate=extrapolate)
     height = d.z
     FlareLaw(V_R=gain_max, T_v=Tv)  # checks sign and finiteness with a clear message
     locus = root_locus_gain(d, aircraft.parameters, T_v=Tv, V_R_max=gain_max, n=points)
     files = []
-    out_dir = _out_dir(out)
-    if out_dir is not None:
-        from groundeffect.report.figures_stability import plot_root_locus_gain, save_png_svg
+    if out is not None:
+        from groundeffect.report.figures_stability import plot_root_locus_gain
 
-        files = save_png_svg(plot_root_locus_gain(locus), out_dir,
-                             f"root_locus_gain_z{height:g}")
+        files = _save_locus_figure(plot_root_locus_gain(locus), out,
+                                   f"root_locus_gain_z{height:g}")
     if json:
         emit_json({**locus.as_dict(), "z": d.z, "H_m": d.z * aircraft.parameters.c_bar,
                    "T_v": Tv, "T_v_s": Tv, "V_R_max_rad_s2_per_m": gain_max,

@@ -8,9 +8,14 @@ are per radian (alpha) and per unit z = H / c_bar. With C_mz = 0, HS = C_Lz (Eq.
 
 from __future__ import annotations
 
+import math
+
 from groundeffect.errors import InputError
 from groundeffect.validation import require_finite
 
+_OVERFLOW = ("HS = C_Lz - (C_mz/C_malpha) C_Lalpha overflows: C_malpha is too close to 0 for "
+             "these C_mz and C_Lalpha; give derivatives of an aircraft (|C_malpha| of order "
+             "0.1 to 10 per rad)")
 _ZERO_CM_ALPHA = ("Cm_alpha = 0: height stability at constant Cm needs a nonzero pitch "
                   "stiffness; give Cm_alpha < 0 (statically stable) or > 0")
 
@@ -30,12 +35,18 @@ def height_stability(CL_alpha, CL_z, Cm_alpha, Cm_z):
         # (``groundeffect hs`` starts without it)
         if Cm_alpha == 0.0:
             raise InputError(_ZERO_CM_ALPHA)
-        return float(CL_z) - (float(Cm_z) / float(Cm_alpha)) * float(CL_alpha)
+        hs = float(CL_z) - (float(Cm_z) / float(Cm_alpha)) * float(CL_alpha)
+        if not math.isfinite(hs):
+            raise InputError(_OVERFLOW)
+        return hs
     import numpy as np
 
     Cm_alpha_arr = np.asarray(Cm_alpha, dtype=float)
     if np.any(Cm_alpha_arr == 0.0):
         raise InputError(_ZERO_CM_ALPHA)
-    hs = np.asarray(CL_z, dtype=float) - (np.asarray(Cm_z, dtype=float) / Cm_alpha_arr) \
-        * np.asarray(CL_alpha, dtype=float)
+    with np.errstate(over="ignore", invalid="ignore"):
+        hs = np.asarray(CL_z, dtype=float) - (np.asarray(Cm_z, dtype=float) / Cm_alpha_arr) \
+            * np.asarray(CL_alpha, dtype=float)
+    if not np.all(np.isfinite(hs)):
+        raise InputError(_OVERFLOW)
     return float(hs) if hs.ndim == 0 else hs

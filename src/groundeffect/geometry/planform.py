@@ -9,17 +9,30 @@ rotated nose-up by alpha about the c.g. and placed so that the wing's mean quart
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from groundeffect.errors import GeometryError
+from groundeffect.errors import GeometryError, InputError
+from groundeffect.limits import (ANGLE_DEG, CHORD_FRACTION, LENGTH, N_CHORD, N_SPAN,
+                                 POSITIVE_LENGTH)
+from groundeffect.inputs import excerpt, parse_number
 from groundeffect.validation import require_finite
 
 #: Spacing names of configuration files. A spacing may also be given as AVL's parameter, a
 #: number in [-3, 3] (0 uniform, 1 cosine, 2 sine fine at the start, -2 sine fine at the end,
 #: 3 uniform, fractions blend the neighbouring integers; see :func:`avl_spacing`).
 SPACINGS = ("cosine", "uniform")
+
+#: Narrowest spanwise segment between two sections, as a fraction of the surface's largest
+#: chord: below it no lattice strip fits (a wing tip 3e-19 m from its root left the lattice an
+#: empty segment list).
+MIN_SEGMENT_WIDTH = 1e-6
+#: ... and in metres: the lattice merges section and control breaks closer than 1e-12 m.
+MIN_SEGMENT_WIDTH_M = 1e-9
+#: Narrowest control span [m]: the lattice places its edges as strip breaks, matched to 1e-9 m.
+MIN_CONTROL_WIDTH_M = 1e-6
 
 #: How a section's incidence (twist + the surface's incidence) enters the lattice:
 #: ``"rotate"`` rotates the chord lines (the panels follow the twist; our TOML rule),
@@ -119,9 +132,15 @@ class ControlSurface:
         if not 0.0 < self.chord_fraction < 1.0:
             raise GeometryError(f"control {self.name!r}: chord_fraction = "
                                 f"{self.chord_fraction:g} must be in (0, 1)")
-        if not self.y_end > self.y_start:
+        try:
+            parse_number(self.chord_fraction, f"control {excerpt(self.name)}: chord_fraction",
+                         CHORD_FRACTION)
+        except InputError as exc:
+            raise GeometryError(str(exc)) from None
+        if not self.y_end - self.y_start >= MIN_CONTROL_WIDTH_M:
             raise GeometryError(f"control {self.name!r}: span extent y = {self.y_start:g} .. "
-                                f"{self.y_end:g} m is empty; give y_end > y_start")
+                                f"{self.y_end:g} m is empty or narrower than "
+                                f"{MIN_CONTROL_WIDTH_M:g} m; give y_end > y_start")
 
 
 @dataclass(frozen=True)
@@ -142,6 +161,13 @@ class WingSection:
         if self.chord <= 0:
             raise GeometryError(f"section at y = {self.y:g} m has chord {self.chord:g} m; a "
                                 "chord must be > 0")
+        try:
+            for n in ("y", "x_le", "z_le"):
+                parse_number(getattr(self, n), f"section {n}", LENGTH)
+            parse_number(self.chord, f"section at y = {self.y:g} m: chord", POSITIVE_LENGTH)
+            parse_number(math.degrees(self.twist), "section twist", ANGLE_DEG)
+        except InputError as exc:
+            raise GeometryError(str(exc)) from None
 
 
 @dataclass(frozen=True)
@@ -198,8 +224,21 @@ class LiftingSurface:
             raise GeometryError(f"surface {self.name!r}: twist or incidence on a surface with "
                                 "vertical parts would rotate its chords about the y axis; give "
                                 "0 (toe angles are not supported)")
-        if self.n_chord < 1 or self.n_span < 1:
-            raise GeometryError(f"surface {self.name!r}: n_chord and n_span must be >= 1")
+        for key, bound in (("n_chord", N_CHORD), ("n_span", N_SPAN)):
+            try:
+                parse_number(getattr(self, key), f"surface {excerpt(self.name)}: {key}", bound)
+            except InputError as exc:
+                raise GeometryError(str(exc)) from None
+        # segment lengths in the y-z plane (a fin's or endplate's sections share one y)
+        widths = np.hypot(np.diff(ys), np.diff([s.z_le for s in self.sections]))
+        chord = max(s.chord for s in self.sections)
+        if np.min(widths) < max(MIN_SEGMENT_WIDTH * chord, MIN_SEGMENT_WIDTH_M):
+            k = int(np.argmin(widths))
+            raise GeometryError(f"surface {excerpt(self.name)}: sections at y = {ys[k]:.6g} and "
+                                f"{ys[k + 1]:.6g} m are {widths[k]:.3g} m apart, less than "
+                                f"{MIN_SEGMENT_WIDTH:g} of the largest chord ({chord:.3g} m) or "
+                                f"{MIN_SEGMENT_WIDTH_M:g} m: "
+                                "no lattice strip fits; merge them or space them apart")
         try:
             for sp in (self.chord_spacing, self.span_spacing):
                 spacing_parameter(sp)

@@ -28,6 +28,7 @@ from typing import Callable, Mapping, Optional, Protocol, Sequence
 
 from groundeffect.config import default_config_path, load_aircraft
 from groundeffect.errors import GroundEffectError
+from groundeffect.files import read_bytes_file
 from groundeffect.pipeline.derivatives import stage_derivatives
 from groundeffect.pipeline.dynamics import stage_linear, stage_modes
 from groundeffect.pipeline.flare import stage_flare
@@ -112,7 +113,7 @@ def make_inputs(config_path: str | Path | None = None,
     """Load the configuration (None: the embedded paper aircraft) and hash its bytes."""
     aircraft = load_aircraft(config_path)
     path = default_config_path() if config_path is None else Path(config_path)
-    data = path.read_bytes()
+    data = read_bytes_file(path, what="configuration file")
     label = "embedded default (paper aircraft)" if config_path is None else str(path)
     options = options or ReportOptions()
     paper = config_path is None or same_table(aircraft.derivatives,

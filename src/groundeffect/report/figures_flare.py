@@ -5,13 +5,11 @@ attitude vs time, the ideal flare against the controlled paths. Plot functions t
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Sequence
 
 import numpy as np
 
 from groundeffect.conventions import rad2deg
-from groundeffect.files import save_figure
 from groundeffect.report.claims import Claim, verdicts
 from groundeffect.report.figure_output import FigureOutput
 
@@ -124,12 +122,6 @@ def plot_fig10(results: Sequence):
     return plot_flare(results, labels=labels,
                       title="Fig. 10 — Flare maneuver with ground effect at various control gains")
 
-
-def save_png_svg(fig, stem: str | Path) -> list[Path]:
-    """Write ``fig`` as ``stem.png`` (150 dpi) and ``stem.svg``, each atomically."""
-    stem = Path(stem)
-    return [save_figure(fig, stem.with_suffix(".png"), dpi=150),
-            save_figure(fig, stem.with_suffix(".svg"))]
 
 
 def report_figures(*, free, ground, gains, V_R: float, T_v: float, claims: Sequence[Claim]
