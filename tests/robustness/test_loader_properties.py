@@ -57,7 +57,7 @@ def _downstream(aircraft) -> None:
         lattice = build_lattice(g)
         if lattice.n_panels <= SOLVE_PANELS:
             try:
-                sol = solve_vlm(g, alpha=math.radians(2.0), height=2.0 * g.c_ref)
+                sol = solve_vlm(g, alpha=math.radians(2.0), H=2.0 * g.c_ref)
             except (InputError, SolverError):
                 return
             assert all_finite(sol.CL, sol.CD, sol.Cm)
@@ -111,7 +111,7 @@ def test_mutated_dat_is_accepted_finite_or_refused(tmp_path_factory, text):
         try:
             af = read_dat(path)
             af.repanel(160)
-            sol = solve_section(af, math.radians(4.0), height_over_chord=0.5, n_panels=80)
+            sol = solve_section(af, math.radians(4.0), h_over_c=0.5, n_panels=80)
         except InputError as exc:
             assert str(exc).count("\n") == 0 and len(str(exc)) < 700, str(exc)[:300]
             return
