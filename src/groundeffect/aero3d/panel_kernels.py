@@ -1,0 +1,318 @@
+"""Constant-strength source and doublet quadrilaterals (Hess & Smith 1967; Katz & Plotkin,
+*Low-Speed Aerodynamics*, 2nd ed., sec. 10.4), with the ground and left-right images.
+
+Definitions, per unit strength, at a point P (no 1/(4 pi) hidden):
+
+- source panel: potential ``B = -(1/4 pi) int dS / r`` (outflow positive),
+  velocity ``(1/4 pi) int (P - Q) / r^3 dS``;
+- doublet panel (axis along the panel normal n): potential
+  ``C = (1/4 pi) int n . (P - Q) / r^3 dS = Omega / (4 pi)``, Omega the solid angle of the
+  panel seen from P, positive on the +n side, so the potential jumps by +1 from the -n side to
+  the +n side. Its velocity equals that of a vortex ring round the panel edges.
+
+A quadrilateral is replaced by its projection on its mean plane (through the average of its
+corners, normal along the cross product of its diagonals); a corner repeated (a triangle, e.g.
+at a pole) gives a zero-length edge that is skipped. Closed forms on the plane (local axes l, m
+in the plane, n normal; P at height pz above it; edges k with outward in-plane normal nu_k,
+length d_k and end distances r_k, r_k+1)::
+
+    int dS / r = sum_k s_k L_k - pz Omega,   L_k = ln((r_k + r_k+1 + d_k) / (r_k + r_k+1 - d_k))
+    int (P - Q) / r^3 dS = sum_k nu_k L_k + n Omega
+
+with s_k the distance from P's projection to edge k (positive inside). Omega is summed over the
+two triangles (0, 1, 2) and (0, 2, 3) by the Van Oosterom–Strackee formula. At a panel's own
+centroid (the collocation point) the doublet takes its interior limit C = -1/2 (the Morino
+condition holds just inside the body) and the source its in-plane value.
+
+Far field: beyond ``FAR_FIELD`` panel diameters the panel is a point source -A / (4 pi r) and
+a point doublet A n . r / (4 pi r^3) at its centroid (relative error ~ (diameter / r)^2).
+
+Images: the potential of the mirrored body (same strengths) at P equals the real body's at
+the mirrored point, so each copy costs one more kernel evaluation at (x, -y, z) (left-right
+half model) or (x, y, -z) (ground, z = 0); velocities are reflected back.
+
+Array-shape rule: ``points`` (P, 3); panels by :class:`PanelGeometry` arrays (N, ...); an
+influence matrix is (P, N) (potential) or (P, N, 3) (velocity), per unit strength.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit, prange
+
+__all__ = ["FAR_FIELD", "PanelGeometry", "panel_geometry", "potential_influence",
+           "velocity_influence", "FLOPS_NEAR", "FLOPS_FAR"]
+
+#: Distance, in panel diameters, beyond which a panel acts as a point source and doublet.
+FAR_FIELD = 5.0
+
+#: Floating-point operations per (point, panel, copy) of :func:`potential_influence`, a square
+#: root, logarithm, arctangent or division counted as one: near field (four corner distances,
+#: two solid angles, four edge logarithms) and far field. Used by the benchmark's flop count.
+FLOPS_NEAR = 190
+FLOPS_FAR = 30
+
+_INV4PI = 1.0 / (4.0 * math.pi)
+
+
+@dataclass(frozen=True)
+class PanelGeometry:
+    """Flat-panel data of N quadrilaterals (corners (N, 4, 3), counter-clockwise seen from the
+    side the normal points to).
+
+    ``center`` (N, 3): average of the corners (on the mean plane); ``l``, ``m``, ``n`` (N, 3):
+    local unit axes (n the normal); ``local`` (N, 4, 2): corners projected on the mean plane in
+    (l, m) coordinates about the centre; ``area`` (N,) [m^2]; ``diameter`` (N,) [m]: the larger
+    diagonal; ``planarity`` (N,): largest corner distance from the mean plane / diameter.
+    """
+
+    center: np.ndarray
+    l: np.ndarray  # noqa: E741
+    m: np.ndarray
+    n: np.ndarray
+    local: np.ndarray
+    area: np.ndarray
+    diameter: np.ndarray
+    planarity: np.ndarray
+
+    @property
+    def n_panels(self) -> int:
+        return int(self.center.shape[0])
+
+
+def panel_geometry(corners: np.ndarray) -> PanelGeometry:
+    """:class:`PanelGeometry` of quadrilaterals ``corners`` (N, 4, 3) [m]."""
+    c = np.asarray(corners, dtype=float)
+    center = c.mean(axis=1)
+    d1, d2 = c[:, 2] - c[:, 0], c[:, 3] - c[:, 1]
+    cr = np.cross(d1, d2)
+    two_a = np.linalg.norm(cr, axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        n = cr / two_a[:, None]
+    lv = 0.5 * (c[:, 1] + c[:, 2] - c[:, 0] - c[:, 3])
+    lv = lv - np.sum(lv * n, axis=1)[:, None] * n
+    ln = np.linalg.norm(lv, axis=1)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        lu = lv / ln[:, None]
+    m = np.cross(n, lu)
+    rel = c - center[:, None, :]
+    local = np.stack([np.einsum("nkj,nj->nk", rel, lu), np.einsum("nkj,nj->nk", rel, m)], axis=-1)
+    diam = np.maximum(np.linalg.norm(d1, axis=1), np.linalg.norm(d2, axis=1))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        plan = np.max(np.abs(np.einsum("nkj,nj->nk", rel, n)), axis=1) / diam
+    return PanelGeometry(center=center, l=lu, m=m, n=n, local=np.ascontiguousarray(local),
+                         area=0.5 * two_a, diameter=diam, planarity=plan)
+
+
+def _copies(mirror_y: bool, ground: bool) -> np.ndarray:
+    """(K, 2) factors (s_y, s_z) of the copies: the real body, its y-image, ground images."""
+    out = [(1.0, 1.0)]
+    if mirror_y:
+        out.append((-1.0, 1.0))
+    if ground:
+        out += [(sy, -1.0) for sy, _ in out]
+    return np.array(out, dtype=float)
+
+
+@njit(cache=True, inline="always")
+def _tri_solid_angle(ax, ay, az, bx, by, bz, cx, cy, cz):
+    """Solid angle of the triangle with corners at a, b, c relative to P (Van Oosterom &
+    Strackee 1983), positive when P sees a, b, c clockwise (P on the side opposite to the
+    normal (b - a) x (c - a) gets a negative value)."""
+    ra = math.sqrt(ax * ax + ay * ay + az * az)
+    rb = math.sqrt(bx * bx + by * by + bz * bz)
+    rc = math.sqrt(cx * cx + cy * cy + cz * cz)
+    det = ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx)
+    den = (ra * rb * rc + (ax * bx + ay * by + az * bz) * rc + (ax * cx + ay * cy + az * cz) * rb
+           + (bx * cx + by * cy + bz * cz) * ra)
+    return -2.0 * math.atan2(det, den)
+
+
+@njit(cache=True, inline="always")
+def _near(px, py, pz, xs, ys, self_point, want_velocity):
+    """Near-field source and doublet terms of one flat panel (local corner coordinates xs, ys;
+    P = (px, py, pz) in the panel's axes). Returns (int dS/r, Omega, v_l, v_m) with
+    (v_l, v_m) = sum_k nu_k L_k (the in-plane part of int (P - Q)/r^3 dS)."""
+    rx0, ry0 = xs[0] - px, ys[0] - py
+    rx1, ry1 = xs[1] - px, ys[1] - py
+    rx2, ry2 = xs[2] - px, ys[2] - py
+    rx3, ry3 = xs[3] - px, ys[3] - py
+    rz = -pz
+    if self_point:
+        omega = -2.0 * math.pi
+    else:
+        omega = (_tri_solid_angle(rx0, ry0, rz, rx1, ry1, rz, rx2, ry2, rz)
+                 + _tri_solid_angle(rx0, ry0, rz, rx2, ry2, rz, rx3, ry3, rz))
+    r = np.empty(4)
+    r[0] = math.sqrt(rx0 * rx0 + ry0 * ry0 + rz * rz)
+    r[1] = math.sqrt(rx1 * rx1 + ry1 * ry1 + rz * rz)
+    r[2] = math.sqrt(rx2 * rx2 + ry2 * ry2 + rz * rz)
+    r[3] = math.sqrt(rx3 * rx3 + ry3 * ry3 + rz * rz)
+    s_sum = 0.0
+    vl = 0.0
+    vm = 0.0
+    for k in range(4):
+        k1 = (k + 1) % 4
+        dx = xs[k1] - xs[k]
+        dy = ys[k1] - ys[k]
+        d = math.sqrt(dx * dx + dy * dy)
+        if d <= 0.0:
+            continue
+        num = r[k] + r[k1] + d
+        den = r[k] + r[k1] - d
+        if den <= 1e-300:
+            continue  # P on the edge itself: the log singularity is integrable; drop it
+        lk = math.log(num / den)
+        nux, nuy = dy / d, -dx / d
+        s_sum += ((xs[k] - px) * nux + (ys[k] - py) * nuy) * lk
+        if want_velocity:
+            vl += nux * lk
+            vm += nuy * lk
+    return s_sum - pz * omega, omega, vl, vm
+
+
+@njit(cache=True, parallel=True)
+def _potential_kernel(points, center, lax, max_, nax, local, area, diam, copies, self_index,
+                      far):
+    P = points.shape[0]
+    N = center.shape[0]
+    K = copies.shape[0]
+    B = np.zeros((P, N))
+    C = np.zeros((P, N))
+    for i in prange(P):
+        xs = np.empty(4)
+        ys = np.empty(4)
+        for j in range(N):
+            far2 = (far * diam[j]) ** 2
+            for k in range(4):
+                xs[k] = local[j, k, 0]
+                ys[k] = local[j, k, 1]
+            b = 0.0
+            c = 0.0
+            for q in range(K):
+                dx = points[i, 0] - center[j, 0]
+                dy = copies[q, 0] * points[i, 1] - center[j, 1]
+                dz = copies[q, 1] * points[i, 2] - center[j, 2]
+                r2 = dx * dx + dy * dy + dz * dz
+                pz = dx * nax[j, 0] + dy * nax[j, 1] + dz * nax[j, 2]
+                if r2 > far2:
+                    rr = math.sqrt(r2)
+                    b -= area[j] / rr
+                    c += area[j] * pz / (r2 * rr)
+                    continue
+                px = dx * lax[j, 0] + dy * lax[j, 1] + dz * lax[j, 2]
+                py = dx * max_[j, 0] + dy * max_[j, 1] + dz * max_[j, 2]
+                is_self = q == 0 and self_index[i] == j
+                if is_self:
+                    pz = 0.0
+                i1, om, _, _ = _near(px, py, pz, xs, ys, is_self, False)
+                b -= i1
+                c += om
+            B[i, j] = b * _INV4PI
+            C[i, j] = c * _INV4PI
+    return B, C
+
+
+@njit(cache=True, parallel=True)
+def _velocity_kernel(points, center, lax, max_, nax, local, area, diam, copies, far):
+    P = points.shape[0]
+    N = center.shape[0]
+    K = copies.shape[0]
+    Us = np.zeros((P, N, 3))
+    Ud = np.zeros((P, N, 3))
+    for i in prange(P):
+        xs = np.empty(4)
+        ys = np.empty(4)
+        for j in range(N):
+            far2 = (far * diam[j]) ** 2
+            for k in range(4):
+                xs[k] = local[j, k, 0]
+                ys[k] = local[j, k, 1]
+            for q in range(K):
+                sy, sz = copies[q, 0], copies[q, 1]
+                dx = points[i, 0] - center[j, 0]
+                dy = sy * points[i, 1] - center[j, 1]
+                dz = sz * points[i, 2] - center[j, 2]
+                r2 = dx * dx + dy * dy + dz * dz
+                pz = dx * nax[j, 0] + dy * nax[j, 1] + dz * nax[j, 2]
+                if r2 > far2:
+                    rr = math.sqrt(r2)
+                    r3 = r2 * rr
+                    a = area[j]
+                    # point source: A r / r^3; point doublet: A (3 (n.r) r / r^5 - n / r^3)
+                    us = (a * dx / r3, a * dy / r3, a * dz / r3)
+                    f = 3.0 * pz / r2
+                    ud = (a * (f * dx - nax[j, 0]) / r3, a * (f * dy - nax[j, 1]) / r3,
+                          a * (f * dz - nax[j, 2]) / r3)
+                else:
+                    px = dx * lax[j, 0] + dy * lax[j, 1] + dz * lax[j, 2]
+                    py = dx * max_[j, 0] + dy * max_[j, 1] + dz * max_[j, 2]
+                    _, om, vl, vm = _near(px, py, pz, xs, ys, False, True)
+                    us = (vl * lax[j, 0] + vm * max_[j, 0] + om * nax[j, 0],
+                          vl * lax[j, 1] + vm * max_[j, 1] + om * nax[j, 1],
+                          vl * lax[j, 2] + vm * max_[j, 2] + om * nax[j, 2])
+                    # doublet = vortex ring of circulation -1 round the (projected) corners
+                    ul = 0.0
+                    um = 0.0
+                    un = 0.0
+                    for k in range(4):
+                        k1 = (k + 1) % 4
+                        ax_, ay_ = px - xs[k], py - ys[k]
+                        bx_, by_ = px - xs[k1], py - ys[k1]
+                        # r1 = P - A, r2 = P - B (z = pz for both), r0 = B - A
+                        cx = ay_ * pz - pz * by_
+                        cy = pz * bx_ - ax_ * pz
+                        cz = ax_ * by_ - ay_ * bx_
+                        c2 = cx * cx + cy * cy + cz * cz
+                        n1 = math.sqrt(ax_ * ax_ + ay_ * ay_ + pz * pz)
+                        n2 = math.sqrt(bx_ * bx_ + by_ * by_ + pz * pz)
+                        r0x, r0y = xs[k1] - xs[k], ys[k1] - ys[k]
+                        l2 = r0x * r0x + r0y * r0y
+                        if l2 <= 0.0 or c2 <= 1e-24 * l2 * l2 or n1 <= 0.0 or n2 <= 0.0:
+                            continue
+                        g = (r0x * (ax_ / n1 - bx_ / n2) + r0y * (ay_ / n1 - by_ / n2)) / c2
+                        ul -= g * cx
+                        um -= g * cy
+                        un -= g * cz
+                    ud = (ul * lax[j, 0] + um * max_[j, 0] + un * nax[j, 0],
+                          ul * lax[j, 1] + um * max_[j, 1] + un * nax[j, 1],
+                          ul * lax[j, 2] + um * max_[j, 2] + un * nax[j, 2])
+                Us[i, j, 0] += us[0] * _INV4PI
+                Us[i, j, 1] += sy * us[1] * _INV4PI
+                Us[i, j, 2] += sz * us[2] * _INV4PI
+                Ud[i, j, 0] += ud[0] * _INV4PI
+                Ud[i, j, 1] += sy * ud[1] * _INV4PI
+                Ud[i, j, 2] += sz * ud[2] * _INV4PI
+    return Us, Ud
+
+
+def _prep(panels: PanelGeometry):
+    return (np.ascontiguousarray(panels.center), np.ascontiguousarray(panels.l),
+            np.ascontiguousarray(panels.m), np.ascontiguousarray(panels.n), panels.local,
+            np.ascontiguousarray(panels.area), np.ascontiguousarray(panels.diameter))
+
+
+def potential_influence(points: np.ndarray, panels: PanelGeometry, *, mirror_y: bool = False,
+                        ground: bool = False, self_index: np.ndarray | None = None,
+                        far_field: float = FAR_FIELD) -> tuple[np.ndarray, np.ndarray]:
+    """(B, C), each (P, N): potential at ``points`` of unit source and unit doublet panels,
+    images included (``mirror_y``: the y < 0 half; ``ground``: the mirror in z = 0).
+    ``self_index`` (P,): the panel whose centroid point i is (-1: none); that pair takes the
+    interior limit (C = -1/2). ``far_field``: see :data:`FAR_FIELD` (``inf``: exact always)."""
+    pts = np.ascontiguousarray(points, dtype=float).reshape(-1, 3)
+    si = (np.full(pts.shape[0], -1, dtype=np.int64) if self_index is None
+          else np.ascontiguousarray(self_index, dtype=np.int64))
+    return _potential_kernel(pts, *_prep(panels), _copies(mirror_y, ground), si,
+                             float(far_field))
+
+
+def velocity_influence(points: np.ndarray, panels: PanelGeometry, *, mirror_y: bool = False,
+                       ground: bool = False, far_field: float = FAR_FIELD
+                       ) -> tuple[np.ndarray, np.ndarray]:
+    """(U_source, U_doublet), each (P, N, 3): velocity at ``points`` (not on a panel) of unit
+    source and doublet panels, images included as in :func:`potential_influence`."""
+    pts = np.ascontiguousarray(points, dtype=float).reshape(-1, 3)
+    return _velocity_kernel(pts, *_prep(panels), _copies(mirror_y, ground), float(far_field))

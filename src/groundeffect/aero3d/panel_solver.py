@@ -1,0 +1,393 @@
+"""3D low-order source–doublet panel method in ground effect (Morino's internal Dirichlet
+formulation; Katz & Plotkin, *Low-Speed Aerodynamics*, sec. 12.4 and 13.x).
+
+``solve_panel(mesh, reference, alpha=, height=, q_hat=) -> PanelSolution``; for several pitch
+rates on one placement, :func:`assemble_panel` then :func:`solve_assembled_panel`.
+
+Units inside: freestream V = 1 and density 1 (potentials in m, forces per rho V^2 [m^2]).
+
+- Placement as in the vortex lattice (:mod:`.placement`): the body is rotated nose-up by alpha
+  about the c.g. and lifted so that the height reference is at H; the freestream is +x,
+  parallel to the ground z = 0.
+- Unknowns: the doublet strength mu_j of every body panel (right halves of a half model), which
+  equals the perturbation potential on the surface because the interior perturbation potential
+  is held at zero. Sources sigma_j = -V_onset . n_j (outward n), V_onset = x_hat - omega x
+  (p - cg), omega = (0, q_hat / c_ref, 0) (nose-up pitch rate).
+- At each panel centroid, just inside: sum_j C_ij mu_j + sum_w C_iw mu_w = -sum_j B_ij sigma_j,
+  with the doublet wake mu_w = mu_upper - mu_lower (Kutta condition) on one flat panel per
+  trailing-edge edge running from the trailing edge downstream, parallel to the ground, for
+  ``WAKE_LENGTH`` reference spans. Images: the left half (mirror in y = 0) and the ground
+  (mirror in z = 0) of body and wake, same strengths (:mod:`.panel_kernels`).
+- Surface velocity: V = V_onset - (V_onset . n) n + grad_s mu, the surface gradient of mu by
+  least squares over the edge neighbours (not across a trailing edge; across the symmetry
+  plane the mirrored panel). C_p = (|V_onset|^2 - |V|^2) / V^2 (quasi-steady; = 1 - |V|^2 at
+  q_hat = 0). Forces F = -C_p q A n by pressure integration; C_L = F_z / (q S_ref), C_m about
+  the c.g. nose up positive; ``CD_pressure`` = F_x / (q S_ref).
+- Induced drag in the Trefftz plane with the images, from the wake strengths (each wake strip a
+  trailing vortex pair, as the vortex lattice's strips); ``CD`` = ``CDi`` (inviscid, as in the
+  vortex lattice).
+- Strips: c_l = F_z / (q c w) and c_m about the strip's quarter-chord point (nose up) per
+  spanwise strip of chord c and width w.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+import scipy.linalg
+
+from groundeffect.aero3d.panel_kernels import (PanelGeometry, panel_geometry,
+                                               potential_influence, velocity_influence)
+from groundeffect.aero3d.placement import rotation_y
+from groundeffect.aero3d.solver import onset_velocity, trefftz_drag
+from groundeffect.errors import GeometryError, InputError, SolverError
+from groundeffect.geometry.surface_mesh import SurfaceMesh, edge_neighbours
+
+__all__ = ["WAKE_LENGTH", "PanelReference", "PanelSystem", "PanelSolution", "assemble_panel",
+           "solve_assembled_panel", "solve_panel", "field_velocity"]
+
+#: Length of the flat wake panels, in multiples of the body's largest extent.
+WAKE_LENGTH = 200.0
+
+
+@dataclass(frozen=True)
+class PanelReference:
+    """Reference values: ``S_ref`` [m^2], ``c_ref`` [m], ``b_ref`` [m]; ``cg`` (x, z) [m] body
+    axes (moment reference and pivot of alpha); ``height_reference`` (x, z) [m] body axes, the
+    point placed at the height H."""
+
+    S_ref: float
+    c_ref: float
+    b_ref: float
+    cg: tuple[float, float]
+    height_reference: tuple[float, float]
+
+    def __post_init__(self) -> None:
+        vals = (self.S_ref, self.c_ref, self.b_ref, *self.cg, *self.height_reference)
+        if not np.all(np.isfinite(vals)) or min(self.S_ref, self.c_ref, self.b_ref) <= 0:
+            raise InputError(f"panel reference values must be finite with S_ref, c_ref, b_ref "
+                             f"> 0, got {self}")
+
+
+@dataclass(frozen=True)
+class PanelSystem:
+    """A mesh placed at (alpha, H) with its factorised influence matrix.
+
+    ``vertices`` (V, 3) ground frame; ``panels``/``wake``: :class:`PanelGeometry` of body and
+    wake panels (ground frame); ``B`` (N, N): source potential influence; ``lu``: LU factors of
+    the doublet matrix with the Kutta condition folded in; ``grad_index`` (N, K) and
+    ``grad_coef`` (N, K, 3): surface-gradient operator (grad mu_i = sum_k coef (mu_k - mu_i),
+    index -1 = the panel's own mirror image, padding has zero coefficients)."""
+
+    mesh: SurfaceMesh
+    reference: PanelReference
+    alpha: float
+    height: float | None
+    cg: np.ndarray
+    vertices: np.ndarray = field(repr=False)
+    panels: PanelGeometry = field(repr=False)
+    wake: PanelGeometry = field(repr=False)
+    B: np.ndarray = field(repr=False)
+    lu: tuple = field(repr=False)
+    grad_index: np.ndarray = field(repr=False)
+    grad_coef: np.ndarray = field(repr=False)
+
+    @property
+    def ground(self) -> bool:
+        return self.height is not None
+
+
+@dataclass(frozen=True)
+class PanelSolution:
+    """One solved condition; coefficient fields as :class:`~groundeffect.aero3d.VLMSolution`
+    (on ``S_ref``, ``c_ref``; moments about the c.g., nose up; lift normal to the
+    ground-parallel freestream), plus per panel ``mu`` [m] (doublet = perturbation potential
+    per unit V), ``sigma`` [-] (source per unit V), ``Cp`` [-], ``velocity`` (N, 3) [-] (ground
+    frame, per unit V); wake ``mu_wake`` (S,); strips ``strip_y`` [m] (body y, tip to tip),
+    ``strip_cl``, ``strip_cm`` (c/4) and their surface ``strip_surface``.
+    ``span_y``/``span_ccl`` by surface name as in the vortex lattice (c c_l / c_ref)."""
+
+    CL: float
+    CD: float
+    CDi: float
+    CD_pressure: float
+    Cm: float
+    CL_surface: dict
+    Cm_surface: dict
+    span_y: dict
+    span_ccl: dict
+    tail_downwash_angle: dict
+    alpha: float
+    height: float | None
+    q_hat: float
+    control_deflections: dict
+    mu: np.ndarray = field(repr=False)
+    sigma: np.ndarray = field(repr=False)
+    Cp: np.ndarray = field(repr=False)
+    velocity: np.ndarray = field(repr=False)
+    mu_wake: np.ndarray = field(repr=False)
+    strip_y: np.ndarray = field(repr=False)
+    strip_cl: np.ndarray = field(repr=False)
+    strip_cm: np.ndarray = field(repr=False)
+    strip_surface: np.ndarray = field(repr=False)
+    system: PanelSystem = field(repr=False)
+
+    @property
+    def n_panels(self) -> int:
+        return self.system.mesh.n_panels
+
+
+def _place(mesh: SurfaceMesh, reference: PanelReference, alpha: float, height: float | None):
+    if not np.isfinite(alpha) or abs(alpha) >= 0.5 * np.pi:
+        raise InputError(f"alpha = {alpha} rad must be finite and below pi/2 in magnitude")
+    if height is not None and not (np.isfinite(height) and height > 0):
+        raise InputError(f"height H = {height} m must be finite and > 0 (None for free air)")
+    R = rotation_y(alpha)
+    cgb = np.array([reference.cg[0], 0.0, reference.cg[1]])
+    xr, zr = reference.height_reference
+    ref = R @ (np.array([xr, 0.0, zr]) - cgb) + cgb
+    offset = np.array([0.0, 0.0, (height - ref[2]) if height is not None else 0.0])
+    verts = (mesh.vertices - cgb) @ R.T + cgb + offset
+    if height is not None:
+        k = int(np.argmin(verts[:, 2]))
+        if verts[k, 2] <= 0.0:
+            p = verts[k]
+            raise GeometryError(f"panel mesh point (x, y, z) = ({p[0]:.3f}, {p[1]:.3f}, "
+                                f"{p[2]:.3f}) m is at or below the ground at alpha = "
+                                f"{np.degrees(alpha):.2f} deg, H = {height:g} m; increase H or "
+                                "reduce alpha")
+    return verts, cgb + offset
+
+
+def _gradient_operator(panels: PanelGeometry, mesh: SurfaceMesh):
+    nbr, sym = edge_neighbours(mesh)
+    n = panels.n_panels
+    idx = np.concatenate([nbr, np.where(sym, -1, -2)[:, None]], axis=1)  # -2: unused slot
+    c = panels.center
+    mirror = c * np.array([1.0, -1.0, 1.0])
+    other = np.where((idx >= 0)[..., None], c[np.maximum(idx, 0)], mirror[:, None, :])
+    d = other - c[:, None, :]
+    valid = idx != -2
+    a1 = np.einsum("nkj,nj->nk", d, panels.l)
+    a2 = np.einsum("nkj,nj->nk", d, panels.m)
+    w = np.where(valid, 1.0 / np.maximum(a1 * a1 + a2 * a2, 1e-300), 0.0)
+    m11, m12, m22 = (w * a1 * a1).sum(1), (w * a1 * a2).sum(1), (w * a2 * a2).sum(1)
+    det = m11 * m22 - m12 * m12
+    if np.any(det <= 1e-12 * (m11 + m22) ** 2):
+        k = int(np.argmin(det / (m11 + m22) ** 2))
+        raise GeometryError(f"panel {k} has too few neighbours across its edges to take a "
+                            "surface gradient (a sliver or an isolated panel); refine or "
+                            "repair the mesh")
+    g1 = (m22[:, None] * a1 - m12[:, None] * a2) / det[:, None] * w
+    g2 = (m11[:, None] * a2 - m12[:, None] * a1) / det[:, None] * w
+    coef = g1[..., None] * panels.l[:, None, :] + g2[..., None] * panels.m[:, None, :]
+    coef = np.where(valid[..., None], coef, 0.0)
+    idx = np.where(idx >= 0, idx, np.arange(n)[:, None])  # mirror: the panel's own mu
+    return idx, coef
+
+
+def _wake_panels(verts: np.ndarray, mesh: SurfaceMesh, panels: PanelGeometry,
+                 length: float) -> tuple[PanelGeometry, np.ndarray, np.ndarray]:
+    """Flat wake panels (ground frame) from each trailing-edge edge along +x, oriented so that
+    their normal points to the upper panel's side. Returns (wake, te_left, te_right)."""
+    a = verts[mesh.wake_nodes[:, 0]]
+    b = verts[mesh.wake_nodes[:, 1]]
+    dx = np.array([length, 0.0, 0.0])
+    corners = np.stack([a, a + dx, b + dx, b], axis=1)
+    nw = np.cross(corners[:, 2] - corners[:, 0], corners[:, 3] - corners[:, 1])
+    up = panels.n[mesh.wake_upper] - panels.n[mesh.wake_lower]
+    flip = np.sum(nw * up, axis=1) < 0
+    corners[flip] = corners[flip][:, ::-1]
+    left = np.where(flip[:, None], b, a)
+    right = np.where(flip[:, None], a, b)
+    return panel_geometry(corners), left, right
+
+
+def assemble_panel(mesh: SurfaceMesh, reference: PanelReference, *, alpha: float,
+                   height: float | None) -> PanelSystem:
+    """Place ``mesh`` at ``alpha`` [rad], ``height`` [m] (None: free air), build the influence
+    matrices (images included) and factorise the Dirichlet system."""
+    if not isinstance(mesh, SurfaceMesh):
+        raise InputError(f"mesh must be a SurfaceMesh, got {type(mesh).__name__}")
+    verts, cg = _place(mesh, reference, float(alpha), height)
+    panels = panel_geometry(verts[mesh.quads])
+    if np.any(panels.planarity > 0.2):
+        k = int(np.argmax(panels.planarity))
+        raise GeometryError(f"panel {k} is far from flat (corner {panels.planarity[k]:.2f} of "
+                            "its diagonal off its mean plane, limit 0.2); refine the mesh")
+    ground = height is not None
+    n = mesh.n_panels
+    extent = float(np.ptp(verts, axis=0).max())
+    wake, _, _ = _wake_panels(verts, mesh, panels, WAKE_LENGTH * extent)
+    B, C = potential_influence(panels.center, panels, mirror_y=mesh.symmetric, ground=ground,
+                               self_index=np.arange(n))
+    if mesh.wake_upper.size:
+        _, Cw = potential_influence(panels.center, wake, mirror_y=mesh.symmetric, ground=ground)
+        np.add.at(C.T, mesh.wake_upper, Cw.T)
+        np.subtract.at(C.T, mesh.wake_lower, Cw.T)
+    if not (np.all(np.isfinite(C)) and np.all(np.isfinite(B))):
+        raise SolverError("panel influence matrix holds non-finite values; check the mesh for "
+                          "degenerate or coincident panels")
+    lu = scipy.linalg.lu_factor(C, check_finite=False)
+    d = np.abs(np.diag(lu[0]))
+    if d.min() <= 1e-12 * d.max():
+        raise SolverError("panel system is singular; check the mesh for coincident panels")
+    gi, gc = _gradient_operator(panels, mesh)
+    return PanelSystem(mesh=mesh, reference=reference, alpha=float(alpha),
+                       height=None if height is None else float(height), cg=cg,
+                       vertices=verts, panels=panels, wake=wake, B=B, lu=lu, grad_index=gi,
+                       grad_coef=gc)
+
+
+def solve_assembled_panel(system: PanelSystem, q_hats: Sequence[float] = (0.0,)
+                          ) -> list[PanelSolution]:
+    """Solve the assembled system for each pitch rate q_hat = q c_ref / V (one LU)."""
+    qs = []
+    for q in q_hats:
+        if not np.isfinite(q):
+            raise InputError(f"q_hat must be finite, got {q}; give q c_ref / V")
+        qs.append(float(q))
+    p = system.panels
+    c_ref = system.reference.c_ref
+    onsets = [onset_velocity(p.center, system.cg, q, c_ref) for q in qs]
+    sigma = np.stack([-np.sum(o * p.n, axis=1) for o in onsets], axis=1)  # (N, K)
+    mu = scipy.linalg.lu_solve(system.lu, -system.B @ sigma, check_finite=False)
+    return [_post(system, mu[:, k], sigma[:, k], onsets[k], qs[k]) for k in range(len(qs))]
+
+
+def solve_panel(mesh: SurfaceMesh, reference: PanelReference, *, alpha: float,
+                height: float | None, q_hat: float = 0.0) -> PanelSolution:
+    """Solve ``mesh`` at ``alpha`` [rad] (rotated nose-up about the c.g.), ``height`` [m] of
+    the height reference above the ground (None: free air) and pitch rate ``q_hat``."""
+    return solve_assembled_panel(assemble_panel(mesh, reference, alpha=alpha, height=height),
+                                 [q_hat])[0]
+
+
+def _post(system: PanelSystem, mu, sigma, onset, q_hat) -> PanelSolution:
+    mesh, p, ref = system.mesh, system.panels, system.reference
+    grad = np.einsum("nkj,nk->nj", system.grad_coef, mu[system.grad_index] - mu[:, None])
+    vn = np.sum(onset * p.n, axis=1)
+    vel = onset - vn[:, None] * p.n + grad
+    Cp = np.sum(onset * onset, axis=1) - np.sum(vel * vel, axis=1)
+    F = -0.5 * (Cp * p.area)[:, None] * p.n
+    arm = p.center - system.cg
+    My = np.cross(arm, F)[:, 1]
+    k = 2.0 if mesh.symmetric else 1.0
+    qS = 0.5 * ref.S_ref
+    mu_w = mu[mesh.wake_upper] - mu[mesh.wake_lower]
+    CDi = 0.0
+    if mu_w.size:
+        _, left, right = _wake_panels(system.vertices, mesh, p, 1.0)
+        D = trefftz_drag(left, right, mu_w, mirror_y=mesh.symmetric, ground=system.ground,
+                         core=1e-9 * max(ref.b_ref, ref.c_ref))
+        CDi = float(k * D / qS)
+    CL_s, Cm_s, span_y, span_ccl = {}, {}, {}, {}
+    for si, name in enumerate(mesh.surface_names):
+        m = mesh.surface_index == si
+        CL_s[name] = float(k * F[m, 2].sum() / qS)
+        Cm_s[name] = float(k * My[m].sum() / (qS * ref.c_ref))
+    strip_y, strip_cl, strip_cm, strip_surf = _strips(system, F)
+    for si, name in enumerate(mesh.surface_names):
+        m = strip_surf == si
+        if np.any(m):
+            chord = np.interp(strip_y[m], *_strip_chords(mesh, si))
+            span_y[name], span_ccl[name] = strip_y[m], strip_cl[m] * chord / ref.c_ref
+    eps = _tail_downwash(system, mu, sigma, mu_w)
+    return PanelSolution(
+        CL=float(k * F[:, 2].sum() / qS), CD=CDi, CDi=CDi,
+        CD_pressure=float(k * F[:, 0].sum() / qS), Cm=float(k * My.sum() / (qS * ref.c_ref)),
+        CL_surface=CL_s, Cm_surface=Cm_s, span_y=span_y, span_ccl=span_ccl,
+        tail_downwash_angle=eps, alpha=system.alpha, height=system.height,
+        q_hat=float(q_hat), control_deflections={}, mu=mu, sigma=sigma, Cp=Cp, velocity=vel,
+        mu_wake=mu_w, strip_y=strip_y, strip_cl=strip_cl, strip_cm=strip_cm,
+        strip_surface=strip_surf, system=system)
+
+
+def _strip_chords(mesh: SurfaceMesh, si: int):
+    m = mesh.strip_surface == si
+    y, c = mesh.strip_y[m], mesh.strip_chord[m]
+    if mesh.symmetric:
+        y, c = np.concatenate([-y[::-1], y]), np.concatenate([c[::-1], c])
+    o = np.argsort(y)
+    return y[o], c[o]
+
+
+def _strips(system: PanelSystem, F: np.ndarray):
+    """Sectional c_l (force normal to the freestream) and c_m about each strip's quarter chord
+    (ground-frame point), tip to tip (a half model mirrored)."""
+    mesh = system.mesh
+    ns = mesh.strip_y.size
+    if ns == 0:
+        return np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0, dtype=np.int64)
+    si = mesh.strip_index
+    m = si >= 0
+    R = rotation_y(system.alpha)
+    cgb = np.array([system.reference.cg[0], 0.0, system.reference.cg[1]])
+    c4 = (mesh.strip_c4 - cgb) @ R.T + system.cg
+    Fz = np.bincount(si[m], weights=F[m, 2], minlength=ns)
+    arm = system.panels.center[m] - c4[si[m]]
+    My = np.bincount(si[m], weights=np.cross(arm, F[m])[:, 1], minlength=ns)
+    q = 0.5
+    cl = Fz / (q * mesh.strip_chord * mesh.strip_width)
+    cm = My / (q * mesh.strip_chord ** 2 * mesh.strip_width)
+    y, surf = mesh.strip_y, mesh.strip_surface
+    if mesh.symmetric:
+        y = np.concatenate([-y[::-1], y])
+        cl, cm = np.concatenate([cl[::-1], cl]), np.concatenate([cm[::-1], cm])
+        surf = np.concatenate([surf[::-1], surf])
+    o = np.lexsort((y, surf))
+    return y[o], cl[o], cm[o], surf[o]
+
+
+def field_velocity(solution: PanelSolution, points: np.ndarray, *,
+                   surfaces: Sequence[int] | None = None) -> np.ndarray:
+    """Perturbation velocity (P, 3) per unit V at ground-frame ``points`` (off the surface)
+    from the body panels, the wake and all their images; ``surfaces``: only these surface
+    indices (their panels and wakes)."""
+    s = solution.system
+    mesh = s.mesh
+    pts = np.asarray(points, float).reshape(-1, 3)
+    keep = np.ones(mesh.n_panels, bool) if surfaces is None else np.isin(mesh.surface_index,
+                                                                          list(surfaces))
+    Us, Ud = velocity_influence(pts, s.panels, mirror_y=mesh.symmetric, ground=s.ground)
+    v = (np.einsum("pnj,n->pj", Us[:, keep], solution.sigma[keep])
+         + np.einsum("pnj,n->pj", Ud[:, keep], solution.mu[keep]))
+    if mesh.wake_upper.size:
+        wk = keep[mesh.wake_upper]
+        _, Uw = velocity_influence(pts, s.wake, mirror_y=mesh.symmetric, ground=s.ground)
+        v = v + np.einsum("pnj,n->pj", Uw[:, wk], solution.mu_wake[wk])
+    return v
+
+
+def _tail_downwash(system: PanelSystem, mu, sigma, mu_w) -> dict:
+    """Downwash angle [rad] (positive down) at each tail's height-reference-like point (the
+    mean quarter chord of strips of that surface) induced by the other surfaces."""
+    mesh = system.mesh
+    out = {}
+    if len(mesh.surface_names) < 2:
+        return out
+    R = rotation_y(system.alpha)
+    cgb = np.array([system.reference.cg[0], 0.0, system.reference.cg[1]])
+    for si in range(1, len(mesh.surface_names)):
+        m = mesh.strip_surface == si
+        if not np.any(m):
+            continue
+        w = mesh.strip_width[m] * mesh.strip_chord[m]
+        ref = np.sum(mesh.strip_c4[m] * w[:, None], axis=0) / w.sum()
+        ref[1] = 0.0
+        pt = (ref - cgb) @ R.T + system.cg
+        others = [k for k in range(len(mesh.surface_names)) if k != si]
+        fake = _Strengths(mu=mu, sigma=sigma, mu_wake=mu_w, system=system)
+        u, _, ww = field_velocity(fake, pt[None], surfaces=others)[0]
+        out[mesh.surface_names[si]] = float(np.arctan2(-ww, 1.0 + u))
+    return out
+
+
+@dataclass(frozen=True)
+class _Strengths:
+    mu: np.ndarray
+    sigma: np.ndarray
+    mu_wake: np.ndarray
+    system: PanelSystem
