@@ -1,0 +1,230 @@
+"""Thick-section surface meshes of lifting surfaces for the 3D panel method, from the same
+:class:`~groundeffect.geometry.planform.AircraftGeometry` as the vortex lattice (TOML
+configurations and .avl decks).
+
+Each section's contour comes from its airfoil: the camber line's name (``"NACA 2412"``, a
+``.dat`` file, ``"clarky"``), resolved by :func:`~groundeffect.geometry.airfoil.load_section`
+(a relative file name against ``base_dir``), or an explicit ``sections={surface name: Airfoil}``
+(needed for a flat camber line or inline AVL ``AIRFOIL`` coordinates, which keep no thickness).
+The contour's trailing edge is closed and it is re-panelled with ``n_chord`` panels per side,
+cosine-spaced in arc length (clustered at both edges). Between sections the contour points,
+leading edge, chord and twist are interpolated linearly in y; sections stay parallel to the
+x-z plane (as in AVL). Twist and incidence turn a section nose up about its leading edge.
+
+Trailing-edge controls are deflected as thick sections: contour points aft of the hinge
+(x/c = 1 - chord_fraction) turn about the hinge point on the mean line by gain * deflection
+(trailing edge down positive), a sharp knuckle; the stations at the control's span ends are
+mesh nodes, and the strips just outside them take the step.
+
+Spanwise stations: ``n_span`` panels per half (default: the surface's), half-cosine (fine at
+the tip) for a symmetric surface with cosine spacing, cosine otherwise, uniform on request;
+section and control breaks are snapped onto stations. A symmetric configuration is a half
+model (open on y = 0); the outer tip is closed by a flat cap in its section plane.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+
+from groundeffect.errors import GeometryError, InputError
+from groundeffect.geometry.airfoil import Airfoil, load_section
+from groundeffect.geometry.planform import AircraftGeometry, LiftingSurface
+from groundeffect.geometry.surface_mesh import SurfaceMesh
+
+__all__ = ["DEFAULT_CHORD_PANELS", "MIN_THICKNESS", "build_panel_mesh", "surface_airfoil"]
+
+#: Panels per side of each section (upper and lower surfaces each).
+DEFAULT_CHORD_PANELS = 20
+
+#: Thinnest section the panel method accepts (t/c); below it the solution is meaningless on
+#: any practical mesh (the two sides' panels coincide).
+MIN_THICKNESS = 0.01
+
+
+def surface_airfoil(surface: LiftingSurface, k: int, *, base_dir: Path | None = None,
+                    sections: Mapping[str, Airfoil] | None = None) -> Airfoil:
+    """The thick contour of section ``k`` of ``surface`` (module docstring)."""
+    if sections and surface.name in sections:
+        af = sections[surface.name]
+    else:
+        name = surface.sections[k].camber.name
+        if name == "flat":
+            raise GeometryError(f"surface {surface.name!r}: section {k} has a flat mean line "
+                                "and no thickness; the panel method needs a section with "
+                                "thickness: give the surface an airfoil such as \"NACA 0012\" "
+                                "(or sections={name: Airfoil} through the API)")
+        target = name
+        if base_dir is not None and (Path(base_dir) / name).is_file():
+            target = str(Path(base_dir) / name)
+        try:
+            af = load_section(target)
+        except InputError as exc:
+            raise GeometryError(f"surface {surface.name!r}: section {k} airfoil {name!r} has no "
+                                f"coordinates the panel method can read ({exc}); give it a NACA "
+                                "name or a .dat file (inline AVL AIRFOIL coordinates keep only "
+                                "the mean line)") from None
+    t = af.thickness()
+    if t < MIN_THICKNESS:
+        raise GeometryError(f"surface {surface.name!r}: section {af.name!r} is {100 * t:.2f} % "
+                            f"thick, below the panel method's {100 * MIN_THICKNESS:g} %; use a "
+                            "thicker section or the vortex lattice for a thin surface")
+    return af
+
+
+def _contour(af: Airfoil, n_chord: int) -> np.ndarray:
+    """(2 n_chord, 2) contour points (x/c, z/c): trailing edge, upper surface to the leading
+    edge, lower surface back (the closing trailing-edge point dropped)."""
+    rp = af.with_closed_trailing_edge().repanel(2 * n_chord)
+    pts = np.stack([rp.x, rp.z], axis=1)[:-1].copy()
+    pts[0] = 0.5 * (pts[0] + np.array([rp.x[-1], rp.z[-1]]))
+    return pts
+
+
+def _stations(surface: LiftingSurface, n_span: int) -> np.ndarray:
+    ys = np.array([s.y for s in surface.sections])
+    y0, y1 = ys[0], ys[-1]
+    u = np.linspace(0.0, 1.0, n_span + 1)
+    if surface.span_spacing == "cosine" and surface.symmetric and y0 == 0.0:
+        y = y1 * np.sin(0.5 * np.pi * u)
+    elif surface.span_spacing == "cosine":
+        y = y0 + 0.5 * (y1 - y0) * (1.0 - np.cos(np.pi * u))
+    else:
+        y = y0 + (y1 - y0) * u
+    breaks = list(ys[1:-1]) + [e for c in surface.controls for e in (c.y_start, c.y_end)]
+    for b in breaks:
+        if y0 < b < y1:
+            k = int(np.argmin(np.abs(y[1:-1] - b))) + 1
+            if n_span < 2:
+                raise InputError(f"surface {surface.name!r}: {n_span} spanwise panel(s) cannot "
+                                 f"hold the break at y = {b:g} m; give more spanwise panels")
+            y[k] = b
+    y = np.unique(y)
+    if y.size < 3:
+        raise InputError(f"surface {surface.name!r}: {y.size - 1} spanwise panel(s); the panel "
+                         "method needs at least 2 per half")
+    return y
+
+
+def _surface_points(surface: LiftingSurface, y: np.ndarray, contours: list[np.ndarray],
+                    deflections: Mapping[str, float]):
+    """Body-axes points (S, K, 3) of the contours at stations ``y``, and per station the
+    leading edge, chord and twist."""
+    secs = surface.sections
+    ys = np.array([s.y for s in secs])
+    j = np.clip(np.searchsorted(ys, y, side="right") - 1, 0, len(secs) - 2)
+    t = (y - ys[j]) / (ys[j + 1] - ys[j])
+    lerp = lambda f: np.array([f(secs[a]) * (1 - tt) + f(secs[a + 1]) * tt  # noqa: E731
+                               for a, tt in zip(j, t)])
+    x_le, z_le = lerp(lambda s: s.x_le), lerp(lambda s: s.z_le)
+    chord = lerp(lambda s: s.chord)
+    twist = lerp(lambda s: s.twist) + surface.incidence
+    pts = np.empty((y.size, contours[0].shape[0], 3))
+    for i in range(y.size):
+        xz = contours[j[i]] * (1 - t[i]) + contours[j[i] + 1] * t[i]
+        camber = secs[j[i]].camber if t[i] < 0.5 else secs[j[i] + 1].camber
+        for c in surface.controls:
+            if c.y_start - 1e-12 <= y[i] <= c.y_end + 1e-12:
+                delta = c.gain * deflections.get(c.name, c.deflection)
+                if delta != 0.0:
+                    xh = 1.0 - c.chord_fraction
+                    zh = float(camber.height(xh))
+                    aft = xz[:, 0] > xh
+                    dx, dz = xz[aft, 0] - xh, xz[aft, 1] - zh
+                    cd, sd = np.cos(delta), np.sin(delta)
+                    xz = xz.copy()
+                    xz[aft, 0] = xh + cd * dx + sd * dz
+                    xz[aft, 1] = zh - sd * dx + cd * dz
+        ct, st = np.cos(twist[i]), np.sin(twist[i])
+        pts[i, :, 0] = x_le[i] + chord[i] * (xz[:, 0] * ct + xz[:, 1] * st)
+        pts[i, :, 1] = y[i]
+        pts[i, :, 2] = z_le[i] + chord[i] * (-xz[:, 0] * st + xz[:, 1] * ct)
+    return pts, x_le, z_le, chord, twist
+
+
+def build_panel_mesh(geometry: AircraftGeometry, *, n_chord: int = DEFAULT_CHORD_PANELS,
+                     n_span: int | None = None, base_dir: Path | None = None,
+                     sections: Mapping[str, Airfoil] | None = None,
+                     control_deflections: Mapping[str, float] | None = None) -> SurfaceMesh:
+    """Closed half-model mesh of every surface of ``geometry`` (module docstring).
+    ``n_chord``: panels per side of a section; ``n_span``: panels per half span (None: each
+    surface's own ``n_span``); ``control_deflections`` [rad] by name override the geometry's."""
+    if int(n_chord) != n_chord or n_chord < 4:
+        raise InputError(f"chordwise panels {n_chord!r} per side: the panel method needs at "
+                         "least 4 (a coarser mesh gives a meaningless solution); e.g. 20")
+    if n_span is not None and (int(n_span) != n_span or n_span < 2):
+        raise InputError(f"spanwise panels {n_span!r}: the panel method needs at least 2 per "
+                         "half span; e.g. 16")
+    defl = dict(control_deflections or {})
+    known = {c.name for s in geometry.surfaces for c in s.controls}
+    for name in defl:
+        if name not in known:
+            raise InputError(f"control {name!r} is not in the geometry; known: "
+                             f"{', '.join(sorted(known)) or 'none'}")
+    for s in geometry.surfaces:
+        if not s.symmetric or s.sections[0].y != 0.0:
+            raise GeometryError(f"surface {s.name!r}: the panel method meshes symmetric surfaces "
+                                "that start at y = 0 (a half model); this one is not")
+    verts, quads, wu, wl, wn = [], [], [], [], []
+    surf_idx, strip_idx = [], []
+    sy, sw, sc, s4, ss = [], [], [], [], []
+    nv = 0
+    n_strip = 0
+    for si, surf in enumerate(geometry.surfaces):
+        contours = [_contour(surface_airfoil(surf, k, base_dir=base_dir, sections=sections),
+                             int(n_chord)) for k in range(len(surf.sections))]
+        y = _stations(surf, int(n_span if n_span is not None else surf.n_span))
+        pts, x_le, z_le, chord, twist = _surface_points(surf, y, contours, defl)
+        S, K = pts.shape[:2]
+        vid = nv + np.arange(S * K).reshape(S, K)
+        q = []
+        for s in range(S - 1):
+            for k in range(K):
+                k1 = (k + 1) % K
+                q.append([vid[s, k], vid[s + 1, k], vid[s + 1, k1], vid[s, k1]])
+        q = np.array(q, dtype=np.int64)
+        # orientation: the first panel is on the upper surface at the trailing edge: normal up
+        c0 = pts.reshape(-1, 3)[q[0] - nv]
+        if np.cross(c0[2] - c0[0], c0[3] - c0[1])[2] < 0:
+            q = q[:, ::-1]
+        n_side = q.shape[0]
+        # tip cap: upper point k joined to lower point K - k (k = 0 .. n_chord - 1)
+        n = K // 2
+        cap = []
+        for k in range(n):
+            cap.append([vid[-1, k], vid[-1, (K - k) % K], vid[-1, K - k - 1], vid[-1, k + 1]])
+        cap = np.array(cap, dtype=np.int64)
+        cc = pts.reshape(-1, 3)[cap[n // 2] - nv]
+        if np.cross(cc[2] - cc[0], cc[3] - cc[1])[1] < 0:
+            cap = cap[:, ::-1]
+        base = sum(len(x) for x in quads)
+        panel = lambda s, k: base + s * K + k  # noqa: E731
+        for s in range(S - 1):
+            wu.append(panel(s, 0))
+            wl.append(panel(s, K - 1))
+            wn.append([vid[s, 0], vid[s + 1, 0]])
+        verts.append(pts.reshape(-1, 3))
+        quads.append(np.concatenate([q, cap]))
+        surf_idx.append(np.full(n_side + cap.shape[0], si))
+        strip_idx.append(np.concatenate([n_strip + np.repeat(np.arange(S - 1), K),
+                                         np.full(cap.shape[0], -1)]))
+        c4x = x_le + 0.25 * chord * np.cos(twist)
+        c4z = z_le - 0.25 * chord * np.sin(twist)
+        c4 = np.stack([c4x, y, c4z], axis=1)
+        sy.append(0.5 * (y[1:] + y[:-1]))
+        sw.append(np.diff(y))
+        sc.append(0.5 * (chord[1:] + chord[:-1]))
+        s4.append(0.5 * (c4[1:] + c4[:-1]))
+        ss.append(np.full(S - 1, si))
+        nv += S * K
+        n_strip += S - 1
+    return SurfaceMesh(
+        vertices=np.concatenate(verts), quads=np.concatenate(quads), symmetric=True,
+        wake_upper=np.array(wu), wake_lower=np.array(wl), wake_nodes=np.array(wn),
+        surface_names=tuple(s.name for s in geometry.surfaces),
+        surface_index=np.concatenate(surf_idx), strip_index=np.concatenate(strip_idx),
+        strip_y=np.concatenate(sy), strip_width=np.concatenate(sw),
+        strip_chord=np.concatenate(sc), strip_c4=np.concatenate(s4),
+        strip_surface=np.concatenate(ss))

@@ -1,0 +1,88 @@
+"""Thickness in ground effect: the mid-span section of an aspect-ratio-40 wing against our 2D
+panel method at the same h/c (pivot at the quarter chord), and the thin limit against our
+vortex lattice."""
+
+import numpy as np
+import pytest
+
+from groundeffect.aero2d.section import solve_section
+from groundeffect.aero3d import solve_vlm
+from groundeffect.aero3d.panel_aircraft import solve_panel_aircraft
+from groundeffect.aero3d.panel_solver import field_velocity
+from groundeffect.geometry.airfoil import load_section
+
+from panel_wings import rectangular_wing
+
+N_CHORD, N_SPAN = 32, 20
+
+
+def mid_span(af, alpha_deg, h):
+    g = rectangular_wing(40.0, af, n_span=N_SPAN)
+    p = solve_panel_aircraft(g, alpha=np.radians(alpha_deg), height=h, n_chord=N_CHORD)
+    k = int(np.argmin(np.abs(p.strip_y)))
+    return p, float(p.strip_cl[k])
+
+
+def section_cl(af, alpha, h):
+    return float(solve_section(load_section(af), alpha, height_over_chord=h, n_panels=200).CL[0])
+
+
+@pytest.mark.parametrize("h", [0.5, 0.25])
+def test_thick_symmetric_section_is_sucked_down_as_in_2d(h):
+    _, cl3 = mid_span("NACA 0012", 0.0, h)
+    cl2 = section_cl("NACA 0012", 0.0, h)
+    print(f"NACA 0012, alpha 0, h/c {h}: 3D mid-span c_l {cl3:+.4f}, 2D {cl2:+.4f}")
+    assert cl2 < 0 and cl3 < 0
+    assert cl3 / cl2 == pytest.approx(1.0, abs=0.10)
+
+
+@pytest.mark.parametrize("h", [0.5, 0.25])
+def test_cambered_section_at_zero_alpha(h):
+    _, cl3 = mid_span("NACA 4412", 0.0, h)
+    cl2 = section_cl("NACA 4412", 0.0, h)
+    print(f"NACA 4412, alpha 0, h/c {h}: 3D mid-span c_l {cl3:+.4f}, 2D {cl2:+.4f}")
+    assert cl3 / cl2 == pytest.approx(1.0, abs=0.10)
+
+
+@pytest.mark.parametrize("af", ["NACA 0012", "NACA 4412"])
+@pytest.mark.parametrize("h", [1.0, 0.5, 0.25])
+def test_lift_at_4_deg_in_ground_effect(af, h):
+    _, cl3 = mid_span(af, 4.0, h)
+    cl2 = section_cl(af, np.radians(4.0), h)
+    print(f"{af}, alpha 4, h/c {h}: 3D mid-span c_l {cl3:+.4f}, 2D {cl2:+.4f}, "
+          f"ratio {cl3 / cl2:.4f}")
+    assert cl3 / cl2 == pytest.approx(1.0, abs=0.04)
+
+
+@pytest.mark.parametrize("af", ["NACA 0012", "NACA 4412"])
+def test_lift_at_4_deg_in_free_air_with_its_induced_angle(af):
+    """In free air an aspect-ratio-40 wing's mid-span section sees its wake's downwash (about
+    5 % of the lift): compared raw it is low; at the section's effective angle alpha - alpha_i,
+    alpha_i = -w/2 of the far wake at mid-span (lifting-line), it agrees with 2D."""
+    p, cl3 = mid_span(af, 4.0, None)
+    te = p.system.vertices[p.system.mesh.wake_nodes[:, 0]]
+    far = np.array([[te[:, 0].max() + 400.0, 0.0, te[:, 2].mean()]])
+    alpha_i = -0.5 * field_velocity(p, far)[0, 2]
+    raw = cl3 / section_cl(af, np.radians(4.0), None)
+    eff = cl3 / section_cl(af, np.radians(4.0) - alpha_i, None)
+    print(f"{af}, alpha 4, free air: ratio {raw:.4f} raw, {eff:.4f} at alpha - alpha_i "
+          f"(alpha_i = {np.degrees(alpha_i):.3f} deg)")
+    assert 0.9 < raw < 0.97
+    assert eff == pytest.approx(1.0, abs=0.04)
+
+
+def test_thin_limit_approaches_the_vortex_lattice():
+    """AR 10, alpha 4 deg, free air: C_L alpha (= C_L / alpha, symmetric sections) and the
+    Trefftz induced drag differ from the VLM less and less as t/c goes 12 -> 6 -> 3 %."""
+    a = np.radians(4.0)
+    v = solve_vlm(rectangular_wing(10.0, "NACA 0012", n_span=20), alpha=a, height=None)
+    d_cla, d_cdi = [], []
+    for af in ("NACA 0012", "NACA 0006", "NACA 0003"):
+        p = solve_panel_aircraft(rectangular_wing(10.0, af, n_span=20), alpha=a, height=None,
+                                 n_chord=48)
+        d_cla.append(p.CL / v.CL - 1.0)
+        d_cdi.append(p.CDi / v.CDi - 1.0)
+    print(f"C_Lalpha vs VLM: {np.round(d_cla, 4)}; CDi: {np.round(d_cdi, 4)} (t/c 12, 6, 3 %)")
+    assert d_cla[0] > d_cla[1] > d_cla[2] > -0.01  # thickness raises the lift slope
+    assert d_cdi[0] > d_cdi[1] > d_cdi[2] > -0.01
+    assert d_cla[2] < 0.03 and d_cdi[2] < 0.03  # CDi ~ CL^2: twice the C_L difference
