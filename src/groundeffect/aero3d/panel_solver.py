@@ -161,29 +161,50 @@ def _place(mesh: SurfaceMesh, reference: PanelReference, alpha: float, height: f
     return verts, cgb + offset
 
 
+#: Neighbours whose normal turns more than this from a panel's (a wing-tip edge) are left out
+#: of its surface gradient when the rest still span the tangent plane.
+GRADIENT_KINK = np.radians(60.0)
+
+
+def _lsq(a1, a2, w):
+    m11, m12, m22 = (w * a1 * a1).sum(1), (w * a1 * a2).sum(1), (w * a2 * a2).sum(1)
+    det = m11 * m22 - m12 * m12
+    ok = det > 1e-6 * np.maximum((m11 + m22) ** 2, 1e-300)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        g1 = (m22[:, None] * a1 - m12[:, None] * a2) / det[:, None] * w
+        g2 = (m11[:, None] * a2 - m12[:, None] * a1) / det[:, None] * w
+    return g1, g2, ok
+
+
 def _gradient_operator(panels: PanelGeometry, mesh: SurfaceMesh):
+    """Least-squares surface gradient over the edge neighbours (weights 1 / distance^2 in the
+    tangent plane), leaving out neighbours across a sharp edge (:data:`GRADIENT_KINK`) where
+    the others suffice."""
     nbr, sym = edge_neighbours(mesh)
     n = panels.n_panels
     idx = np.concatenate([nbr, np.where(sym, -1, -2)[:, None]], axis=1)  # -2: unused slot
     c = panels.center
     mirror = c * np.array([1.0, -1.0, 1.0])
     other = np.where((idx >= 0)[..., None], c[np.maximum(idx, 0)], mirror[:, None, :])
+    n_other = np.where((idx >= 0)[..., None], panels.n[np.maximum(idx, 0)],
+                       (panels.n * np.array([1.0, -1.0, 1.0]))[:, None, :])
     d = other - c[:, None, :]
     valid = idx != -2
+    smooth = valid & (np.einsum("nkj,nj->nk", n_other, panels.n) > np.cos(GRADIENT_KINK))
     a1 = np.einsum("nkj,nj->nk", d, panels.l)
     a2 = np.einsum("nkj,nj->nk", d, panels.m)
-    w = np.where(valid, 1.0 / np.maximum(a1 * a1 + a2 * a2, 1e-300), 0.0)
-    m11, m12, m22 = (w * a1 * a1).sum(1), (w * a1 * a2).sum(1), (w * a2 * a2).sum(1)
-    det = m11 * m22 - m12 * m12
-    if np.any(det <= 1e-12 * (m11 + m22) ** 2):
-        k = int(np.argmin(det / (m11 + m22) ** 2))
+    inv = 1.0 / np.maximum(a1 * a1 + a2 * a2, 1e-300)
+    g1, g2, ok = _lsq(a1, a2, np.where(smooth, inv, 0.0))
+    f1, f2, ok_all = _lsq(a1, a2, np.where(valid, inv, 0.0))
+    if not np.all(ok | ok_all):
+        k = int(np.flatnonzero(~(ok | ok_all))[0])
         raise GeometryError(f"panel {k} has too few neighbours across its edges to take a "
                             "surface gradient (a sliver or an isolated panel); refine or "
                             "repair the mesh")
-    g1 = (m22[:, None] * a1 - m12[:, None] * a2) / det[:, None] * w
-    g2 = (m11[:, None] * a2 - m12[:, None] * a1) / det[:, None] * w
+    g1 = np.where(ok[:, None], g1, f1)
+    g2 = np.where(ok[:, None], g2, f2)
     coef = g1[..., None] * panels.l[:, None, :] + g2[..., None] * panels.m[:, None, :]
-    coef = np.where(valid[..., None], coef, 0.0)
+    coef = np.where(valid[..., None], np.nan_to_num(coef), 0.0)
     idx = np.where(idx >= 0, idx, np.arange(n)[:, None])  # mirror: the panel's own mu
     return idx, coef
 

@@ -53,6 +53,7 @@ from groundeffect.cli import derivatives as _derivatives  # noqa: E402,F401
 from groundeffect.cli import stability as _stability  # noqa: E402,F401
 from groundeffect.cli import report as _report  # noqa: E402,F401
 from groundeffect.cli import vlm as _vlm  # noqa: E402,F401
+from groundeffect.cli import panel as _panel  # noqa: E402,F401
 from groundeffect.cli import flare as _flare  # noqa: E402,F401
 from groundeffect.cli import airfoil as _airfoil  # noqa: E402,F401
 from groundeffect.cli import config as _config  # noqa: E402,F401

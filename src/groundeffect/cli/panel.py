@@ -1,0 +1,119 @@
+"""The ``panel`` command: one 3D source–doublet panel solution (with thickness) of the
+configuration's geometry."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from groundeffect.cli import app
+from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config, resolve_config
+from groundeffect.errors import InputError
+
+
+def _check_counts(chordwise: Optional[int], spanwise: Optional[int]) -> None:
+    if chordwise is not None and chordwise < 4:
+        raise InputError(f"--chordwise {chordwise}: the panel method needs at least 4 panels "
+                         "per side of a section (a coarser mesh gives a meaningless solution); "
+                         "e.g. --chordwise 20")
+    if spanwise is not None and spanwise < 2:
+        raise InputError(f"--spanwise {spanwise}: the panel method needs at least 2 panels per "
+                         "half span; e.g. --spanwise 16")
+
+
+@app.command("panel")
+def panel_command(
+    config_file: Annotated[Optional[Path], typer.Argument(
+        help="Configuration file with geometry (.toml or .avl; same as --config).",
+        show_default=False)] = None,
+    alpha_deg: Annotated[float, typer.Option(
+        "--alpha-deg", help="Angle of attack [deg], nose up; the geometry is rotated about the "
+                            "c.g., the freestream stays parallel to the ground.")] = ...,
+    height: Annotated[Optional[float], typer.Option(
+        "--height", help="Height z = H/c_bar of the wing's mean quarter-chord point above the "
+                         "ground; omitted: free air.", show_default=False)] = None,
+    chordwise: Annotated[Optional[int], typer.Option(
+        "--chordwise", help="Panels per side (upper, lower) of each section [default 20].",
+        show_default=False)] = None,
+    spanwise: Annotated[Optional[int], typer.Option(
+        "--spanwise", help="Panels per half span of each surface [default: the surface's "
+                           "n_span].", show_default=False)] = None,
+    deflection: Annotated[Optional[list[str]], typer.Option(
+        "--deflection", help="Control deflection NAME=DEG (trailing edge down positive), "
+                             "repeatable; default: the configuration's.")] = None,
+    q_hat: Annotated[float, typer.Option(
+        "--q-hat", help="Pitch rate q c_bar / V [-], nose up.")] = 0.0,
+    vtk: Annotated[Optional[Path], typer.Option(
+        "--vtk", help="Write the surface mesh (both halves, ground frame) with C_p, doublet "
+                      "and source strengths as cell data to this .vtu file (ParaView).",
+        show_default=False)] = None,
+    config: ConfigOption = None,
+    json: JsonOption = False,
+) -> None:
+    """3D panel method with thickness: C_L, C_D (= induced, Trefftz plane), C_m about the
+    c.g. and the sectional c_l, c_m, in or out of ground effect."""
+    from groundeffect.cli.vlm import parse_deflections
+
+    if not math.isfinite(alpha_deg) or not abs(alpha_deg) < 90.0:
+        raise InputError(f"--alpha-deg {alpha_deg:g}: give a finite angle below 90 deg")
+    if height is not None and not (math.isfinite(height) and height > 0):
+        raise InputError(f"--height = {height:g} must be finite and > 0 (z = H/c_bar of the "
+                         "wing's mean quarter chord); omit it for free air")
+    if not math.isfinite(q_hat):
+        raise InputError(f"--q-hat {q_hat}: give a finite pitch rate q c_bar / V")
+    _check_counts(chordwise, spanwise)
+    if vtk is not None:
+        if vtk.suffix.lower() != ".vtu":
+            raise InputError(f"--vtk {vtk}: the file name must end in .vtu (VTK unstructured "
+                             "grid, readable by ParaView)")
+        if not (vtk.parent if str(vtk.parent) else Path(".")).is_dir():
+            raise InputError(f"--vtk {vtk}: folder {vtk.parent} does not exist; create it or "
+                             "choose another path")
+    path = resolve_config(config_file, config)
+    aircraft = load_config(path)
+    g = aircraft.geometry
+    if g is None:
+        raise InputError("the configuration has no geometry; give one with [geometry], [wing] "
+                         "and [tail] tables (docs/configuration_geometry.md) or an .avl file")
+    H = None if height is None else height * g.c_ref
+    defl = parse_deflections(deflection)
+
+    from groundeffect.aero3d.panel_aircraft import solve_panel_aircraft
+    from groundeffect.geometry.panel_mesh import DEFAULT_CHORD_PANELS
+
+    sol = solve_panel_aircraft(g, alpha=math.radians(alpha_deg), height=H, q_hat=q_hat,
+                               control_deflections=defl or None,
+                               n_chord=DEFAULT_CHORD_PANELS if chordwise is None else chordwise,
+                               n_span=spanwise,
+                               base_dir=None if path is None else Path(path).parent)
+    wing = sol.strip_surface == 0
+    strips = [{"y": float(y), "cl": float(cl), "cm": float(cm)}
+              for y, cl, cm in zip(sol.strip_y[wing], sol.strip_cl[wing], sol.strip_cm[wing])]
+    data = {
+        "CL": sol.CL, "CD": sol.CD, "CDi": sol.CDi, "Cm": sol.Cm, "alpha_deg": alpha_deg,
+        "z": None if H is None else H / g.c_ref, "H_m": H, "q_hat": q_hat,
+        "n_panels": int(sol.n_panels), "CD_pressure": sol.CD_pressure,
+        "CL_surface": sol.CL_surface, "Cm_surface": sol.Cm_surface,
+        "strips": strips,
+    }
+    if vtk is not None:
+        from groundeffect.export.panel_vtk import write_panel_vtk
+
+        write_panel_vtk(sol, vtk)
+    if json:
+        emit_json(data)
+        return
+    where = "free air" if H is None else f"z = H/c_bar = {H / g.c_ref:g} (H = {H:g} m)"
+    typer.echo(f"{aircraft.name}: alpha = {alpha_deg:g} deg, {where}, {sol.n_panels} panels "
+               "(half model)")
+    typer.echo(f"  CL  = {sol.CL:+.5f}")
+    typer.echo(f"  CD  = {sol.CD:+.5f}  (induced, Trefftz plane; pressure drag "
+               f"{sol.CD_pressure:+.5f})")
+    typer.echo(f"  Cm  = {sol.Cm:+.5f}  (about the c.g., nose up positive)")
+    for name in sol.CL_surface:
+        typer.echo(f"  {name}: CL = {sol.CL_surface[name]:+.5f}, Cm = {sol.Cm_surface[name]:+.5f}")
+    if vtk is not None:
+        typer.echo(f"  wrote {vtk}")

@@ -1,0 +1,1 @@
+"""Exports: files other programs read (VTK surfaces for ParaView, ...)."""

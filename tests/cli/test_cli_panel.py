@@ -1,0 +1,62 @@
+"""`groundeffect panel`: the issue's JSON keys, the library's numbers, strips tip to tip, the
+VTK file, and refusals (exit 2, one stderr line, nothing written)."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+
+def test_panel_json_keys_and_same_numbers_as_the_library(run_cli, paper_aircraft, tmp_path):
+    from groundeffect.aero3d.panel_aircraft import solve_panel_aircraft
+
+    vtu = tmp_path / "p.vtu"
+    code, out, err = run_cli("panel", "--alpha-deg", "4", "--height", "1", "--chordwise", "8",
+                             "--spanwise", "6", "--json", "--vtk", str(vtu))
+    assert code == 0, err
+    d = json.loads(out)
+    for key in ("CL", "CD", "CDi", "Cm", "alpha_deg", "z", "n_panels", "strips"):
+        assert key in d, key
+    g = paper_aircraft.geometry
+    ref = solve_panel_aircraft(g, alpha=math.radians(4), height=g.c_ref, n_chord=8, n_span=6)
+    assert d["CL"] == pytest.approx(ref.CL, rel=1e-12)
+    assert d["Cm"] == pytest.approx(ref.Cm, rel=1e-12)
+    assert d["CD"] == d["CDi"] == pytest.approx(ref.CDi, rel=1e-12)
+    assert d["z"] == 1.0 and d["alpha_deg"] == 4.0 and d["n_panels"] == ref.n_panels
+    y = np.array([s["y"] for s in d["strips"]])
+    cl = np.array([s["cl"] for s in d["strips"]])
+    assert np.all(np.diff(y) > 0) and y[0] > -0.5 * g.b_ref and y[-1] < 0.5 * g.b_ref
+    assert y.size == 12
+    np.testing.assert_allclose(cl, cl[::-1], rtol=1e-12)  # a symmetric loading
+    import meshio
+
+    m = meshio.read(vtu)
+    assert m.cells[0].data.shape == (2 * ref.n_panels, 4)
+    np.testing.assert_allclose(m.cell_data["Cp"][0][:ref.n_panels], ref.Cp)
+    assert set(m.cell_data) >= {"Cp", "doublet", "source"}
+
+
+@pytest.mark.parametrize("args, what", [
+    (["--chordwise", "2"], "--chordwise"),
+    (["--spanwise", "1"], "--spanwise"),
+    (["--height", "0.05"], "below the ground"),
+    (["--height", "-1"], "--height"),
+    (["--vtk", "out.txt"], ".vtu"),
+])
+def test_panel_bad_input_exit_2_one_line(run_cli, tmp_path, args, what):
+    code, out, err = run_cli("panel", "--alpha-deg", "4", *args)
+    assert code == 2
+    assert what in err and len(err.strip().splitlines()) == 1
+    assert "Traceback" not in err
+
+
+def test_panel_refuses_a_flat_section(run_cli, tmp_path):
+    cfg = tmp_path / "flat.toml"
+    from groundeffect.config.loader import default_config_path
+
+    text = default_config_path().read_text().replace('airfoil = "NACA 2412"', 'airfoil = "flat"')
+    cfg.write_text(text)
+    vtu = tmp_path / "x.vtu"
+    code, _, err = run_cli("panel", str(cfg), "--alpha-deg", "4", "--vtk", str(vtu))
+    assert code == 2 and "thickness" in err and not vtu.exists()
