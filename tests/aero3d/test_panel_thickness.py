@@ -86,3 +86,29 @@ def test_thin_limit_approaches_the_vortex_lattice():
     assert d_cla[0] > d_cla[1] > d_cla[2] > -0.01  # thickness raises the lift slope
     assert d_cdi[0] > d_cdi[1] > d_cdi[2] > -0.01
     assert d_cla[2] < 0.03 and d_cdi[2] < 0.03  # CDi ~ CL^2: twice the C_L difference
+
+
+def test_thick_flap_against_the_vortex_lattice():
+    """A full-span 30 % flap at 10 deg on an AR-8 wing: the lift and moment increments of the
+    thick deflected section approach the VLM's thin flap as t/c goes 12 -> 6 %."""
+    import math
+
+    from groundeffect.config.geometry import camber_from_airfoil
+    from groundeffect.geometry.planform import (AircraftGeometry, ControlSurface,
+                                                LiftingSurface, WingSection)
+
+    ratios = []
+    for af in ("NACA 0012", "NACA 0006"):
+        cam = camber_from_airfoil(af)
+        flap = ControlSurface("flap", chord_fraction=0.3, deflection=math.radians(10.0),
+                              y_start=0.0, y_end=4.0)
+        s = LiftingSurface("wing", (WingSection(0.0, 1.0, 0.0, camber=cam),
+                                    WingSection(4.0, 1.0, 0.0, camber=cam)), controls=(flap,),
+                           n_span=12, n_chord=12)
+        g = AircraftGeometry((s,), S_ref=8.0, c_ref=1.0, b_ref=8.0, x_cg=0.25)
+        p = solve_panel_aircraft(g, alpha=0.0, height=None, n_chord=32)
+        v = solve_vlm(g, alpha=0.0, height=None)
+        ratios.append((p.CL / v.CL, p.Cm / v.Cm))
+    print(f"flap 10 deg, panel / VLM (CL, Cm): t/c 12 % {ratios[0]}, 6 % {ratios[1]}")
+    assert abs(ratios[1][0] - 1) < abs(ratios[0][0] - 1) < 0.08
+    assert abs(ratios[1][1] - 1) < 0.05 and abs(ratios[0][1] - 1) < 0.05
