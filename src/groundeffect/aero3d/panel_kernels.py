@@ -24,8 +24,11 @@ two triangles (0, 1, 2) and (0, 2, 3) by the Van Oosterom–Strackee formula. At
 centroid (the collocation point) the doublet takes its interior limit C = -1/2 (the Morino
 condition holds just inside the body) and the source its in-plane value.
 
-Far field: beyond ``FAR_FIELD`` panel diameters the panel is a point source -A / (4 pi r) and
-a point doublet A n . r / (4 pi r^3) at its centroid (relative error ~ (diameter / r)^2).
+Far field: beyond ``BLEND * FAR_FIELD`` panel diameters the panel is a point source
+-A / (4 pi r) and a point doublet A n . r / (4 pi r^3) at its centroid (relative error
+~ (diameter / r)^2); between ``FAR_FIELD`` and that, the two are blended linearly in r, so that
+an influence is continuous in the point's position (a switch would put steps of ~1 % of a
+panel's influence into finite differences in height).
 
 Images: the potential of the mirrored body (same strengths) at P equals the real body's at
 the mirrored point, so each copy costs one more kernel evaluation at (x, -y, z) (left-right
@@ -48,6 +51,10 @@ __all__ = ["FAR_FIELD", "PanelGeometry", "panel_geometry", "potential_influence"
 
 #: Distance, in panel diameters, beyond which a panel acts as a point source and doublet.
 FAR_FIELD = 5.0
+
+#: The far field is blended in linearly between FAR_FIELD and BLEND * FAR_FIELD diameters, so
+#: that influences stay continuous in the placement (smooth finite differences in H, alpha).
+BLEND = 1.5
 
 #: Floating-point operations per (point, panel, copy) of :func:`potential_influence`, a square
 #: root, logarithm, arctangent or division counted as one: near field (four corner distances,
@@ -174,9 +181,8 @@ def _near(px, py, pz, xs, ys, self_point, want_velocity):
     return s_sum - pz * omega, omega, vl, vm
 
 
-@njit(cache=True, parallel=True)
-def _potential_kernel(points, center, lax, max_, nax, local, area, diam, copies, self_index,
-                      far):
+def _potential_kernel_py(points, center, lax, max_, nax, local, area, diam, copies, self_index,
+                         far):
     P = points.shape[0]
     N = center.shape[0]
     K = copies.shape[0]
@@ -187,6 +193,7 @@ def _potential_kernel(points, center, lax, max_, nax, local, area, diam, copies,
         ys = np.empty(4)
         for j in range(N):
             far2 = (far * diam[j]) ** 2
+            out2 = (BLEND * far * diam[j]) ** 2
             for k in range(4):
                 xs[k] = local[j, k, 0]
                 ys[k] = local[j, k, 1]
@@ -198,26 +205,32 @@ def _potential_kernel(points, center, lax, max_, nax, local, area, diam, copies,
                 dz = copies[q, 1] * points[i, 2] - center[j, 2]
                 r2 = dx * dx + dy * dy + dz * dz
                 pz = dx * nax[j, 0] + dy * nax[j, 1] + dz * nax[j, 2]
+                w = 0.0
                 if r2 > far2:
                     rr = math.sqrt(r2)
-                    b -= area[j] / rr
-                    c += area[j] * pz / (r2 * rr)
-                    continue
+                    bf = -area[j] / rr
+                    cf = area[j] * pz / (r2 * rr)
+                    if r2 >= out2:
+                        b += bf
+                        c += cf
+                        continue
+                    w = (rr / diam[j] - far) / ((BLEND - 1.0) * far)
+                    b += w * bf
+                    c += w * cf
                 px = dx * lax[j, 0] + dy * lax[j, 1] + dz * lax[j, 2]
                 py = dx * max_[j, 0] + dy * max_[j, 1] + dz * max_[j, 2]
                 is_self = q == 0 and self_index[i] == j
                 if is_self:
                     pz = 0.0
                 i1, om, _, _ = _near(px, py, pz, xs, ys, is_self, False)
-                b -= i1
-                c += om
+                b -= (1.0 - w) * i1
+                c += (1.0 - w) * om
             B[i, j] = b * _INV4PI
             C[i, j] = c * _INV4PI
     return B, C
 
 
-@njit(cache=True, parallel=True)
-def _velocity_kernel(points, center, lax, max_, nax, local, area, diam, copies, far):
+def _velocity_kernel_py(points, center, lax, max_, nax, local, area, diam, copies, far):
     P = points.shape[0]
     N = center.shape[0]
     K = copies.shape[0]
@@ -238,15 +251,22 @@ def _velocity_kernel(points, center, lax, max_, nax, local, area, diam, copies, 
                 dz = sz * points[i, 2] - center[j, 2]
                 r2 = dx * dx + dy * dy + dz * dz
                 pz = dx * nax[j, 0] + dy * nax[j, 1] + dz * nax[j, 2]
+                w = 0.0
+                usf = (0.0, 0.0, 0.0)
+                udf = (0.0, 0.0, 0.0)
                 if r2 > far2:
                     rr = math.sqrt(r2)
                     r3 = r2 * rr
                     a = area[j]
                     # point source: A r / r^3; point doublet: A (3 (n.r) r / r^5 - n / r^3)
-                    us = (a * dx / r3, a * dy / r3, a * dz / r3)
+                    usf = (a * dx / r3, a * dy / r3, a * dz / r3)
                     f = 3.0 * pz / r2
-                    ud = (a * (f * dx - nax[j, 0]) / r3, a * (f * dy - nax[j, 1]) / r3,
-                          a * (f * dz - nax[j, 2]) / r3)
+                    udf = (a * (f * dx - nax[j, 0]) / r3, a * (f * dy - nax[j, 1]) / r3,
+                           a * (f * dz - nax[j, 2]) / r3)
+                    w = min(1.0, (rr / diam[j] - far) / ((BLEND - 1.0) * far))
+                if w >= 1.0:
+                    us = usf
+                    ud = udf
                 else:
                     px = dx * lax[j, 0] + dy * lax[j, 1] + dz * lax[j, 2]
                     py = dx * max_[j, 0] + dy * max_[j, 1] + dz * max_[j, 2]
@@ -280,6 +300,10 @@ def _velocity_kernel(points, center, lax, max_, nax, local, area, diam, copies, 
                     ud = (ul * lax[j, 0] + um * max_[j, 0] + un * nax[j, 0],
                           ul * lax[j, 1] + um * max_[j, 1] + un * nax[j, 1],
                           ul * lax[j, 2] + um * max_[j, 2] + un * nax[j, 2])
+                    us = ((1.0 - w) * us[0] + w * usf[0], (1.0 - w) * us[1] + w * usf[1],
+                          (1.0 - w) * us[2] + w * usf[2])
+                    ud = ((1.0 - w) * ud[0] + w * udf[0], (1.0 - w) * ud[1] + w * udf[1],
+                          (1.0 - w) * ud[2] + w * udf[2])
                 Us[i, j, 0] += us[0] * _INV4PI
                 Us[i, j, 1] += sy * us[1] * _INV4PI
                 Us[i, j, 2] += sz * us[2] * _INV4PI
@@ -287,6 +311,15 @@ def _velocity_kernel(points, center, lax, max_, nax, local, area, diam, copies, 
                 Ud[i, j, 1] += sy * ud[1] * _INV4PI
                 Ud[i, j, 2] += sz * ud[2] * _INV4PI
     return Us, Ud
+
+
+_potential_kernel = njit(cache=True, parallel=True)(_potential_kernel_py)
+_potential_kernel_serial = njit(cache=True)(_potential_kernel_py)
+_velocity_kernel = njit(cache=True, parallel=True)(_velocity_kernel_py)
+_velocity_kernel_serial = njit(cache=True)(_velocity_kernel_py)
+
+#: Below this many points the kernels run on one thread (thread start-up would dominate).
+SERIAL_POINTS = 32
 
 
 def _prep(panels: PanelGeometry):
@@ -305,8 +338,8 @@ def potential_influence(points: np.ndarray, panels: PanelGeometry, *, mirror_y: 
     pts = np.ascontiguousarray(points, dtype=float).reshape(-1, 3)
     si = (np.full(pts.shape[0], -1, dtype=np.int64) if self_index is None
           else np.ascontiguousarray(self_index, dtype=np.int64))
-    return _potential_kernel(pts, *_prep(panels), _copies(mirror_y, ground), si,
-                             float(far_field))
+    kernel = _potential_kernel if pts.shape[0] >= SERIAL_POINTS else _potential_kernel_serial
+    return kernel(pts, *_prep(panels), _copies(mirror_y, ground), si, float(far_field))
 
 
 def velocity_influence(points: np.ndarray, panels: PanelGeometry, *, mirror_y: bool = False,
@@ -315,4 +348,5 @@ def velocity_influence(points: np.ndarray, panels: PanelGeometry, *, mirror_y: b
     """(U_source, U_doublet), each (P, N, 3): velocity at ``points`` (not on a panel) of unit
     source and doublet panels, images included as in :func:`potential_influence`."""
     pts = np.ascontiguousarray(points, dtype=float).reshape(-1, 3)
-    return _velocity_kernel(pts, *_prep(panels), _copies(mirror_y, ground), float(far_field))
+    kernel = _velocity_kernel if pts.shape[0] >= SERIAL_POINTS else _velocity_kernel_serial
+    return kernel(pts, *_prep(panels), _copies(mirror_y, ground), float(far_field))

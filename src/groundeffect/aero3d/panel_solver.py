@@ -41,7 +41,7 @@ import scipy.linalg
 from groundeffect.aero3d.panel_kernels import (PanelGeometry, panel_geometry,
                                                potential_influence, velocity_influence)
 from groundeffect.aero3d.placement import rotation_y
-from groundeffect.aero3d.solver import onset_velocity, trefftz_drag
+from groundeffect.aero3d.solver import _one_blas_thread, onset_velocity, trefftz_drag
 from groundeffect.errors import GeometryError, InputError, SolverError
 from groundeffect.geometry.surface_mesh import SurfaceMesh, edge_neighbours
 
@@ -251,7 +251,8 @@ def assemble_panel(mesh: SurfaceMesh, reference: PanelReference, *, alpha: float
     if not (np.all(np.isfinite(C)) and np.all(np.isfinite(B))):
         raise SolverError("panel influence matrix holds non-finite values; check the mesh for "
                           "degenerate or coincident panels")
-    lu = scipy.linalg.lu_factor(C, check_finite=False)
+    with _one_blas_thread():  # threaded getrf is far slower on a loaded 2-core machine
+        lu = scipy.linalg.lu_factor(C, check_finite=False)
     d = np.abs(np.diag(lu[0]))
     if d.min() <= 1e-12 * d.max():
         raise SolverError("panel system is singular; check the mesh for coincident panels")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Optional
 
 from groundeffect.aircraft import Aircraft
@@ -9,7 +10,7 @@ from groundeffect.derivatives.table import DerivativeTable
 from groundeffect.derivatives.vlm_table import build_derivative_table, solve_vlm_derivative_set
 from groundeffect.errors import InputError
 
-SOURCES = ("paper", "vlm")
+SOURCES = ("paper", "vlm", "panel")
 
 
 def derivative_table(aircraft: Aircraft, *, source: Optional[str] = None,
@@ -17,7 +18,8 @@ def derivative_table(aircraft: Aircraft, *, source: Optional[str] = None,
     """The derivative table of an aircraft, by ``source``.
 
     ``"paper"``: the configuration's ``[derivatives]`` table (Table A1 for the default aircraft);
-    ``"vlm"``: computed by the vortex lattice from the configuration's geometry. ``None``: the
+    ``"vlm"``: computed by the vortex lattice from the configuration's geometry; ``"panel"``:
+    by the 3D panel method with thickness (same trim and differencing, slower). ``None``: the
     file's table if it has one, else the vortex lattice. ``heights`` (z = H/c_bar) resamples the
     table. Returns ``(table, sets)`` where ``sets`` is a one-element list of DerivativeSet when a
     single height was asked for (a table needs two), else None; with ``source="vlm"`` and a
@@ -38,10 +40,14 @@ def derivative_table(aircraft: Aircraft, *, source: Optional[str] = None,
                 return table, sets
             return DerivativeTable.from_sets(sets, method=table.method, source=table.source), None
         return table, None
+    from groundeffect.derivatives.aero_solver import solver_for
+
+    base = None if getattr(aircraft, "source", None) is None else Path(aircraft.source).parent
+    solver = solver_for(source, base_dir=base)
     if aircraft.geometry is None:
-        raise InputError("the configuration has no geometry; --source vlm needs [wing] and "
+        raise InputError(f"the configuration has no geometry; --source {source} needs [wing] and "
                          "[tail] tables (see docs/configuration.md)")
     if heights is not None and len(heights) == 1:
         # one height: its derivative set, and no table (a table needs two heights)
-        return None, [solve_vlm_derivative_set(aircraft, heights[0]).set]
-    return build_derivative_table(aircraft, heights=heights), None
+        return None, [solve_vlm_derivative_set(aircraft, heights[0], solver=solver).set]
+    return build_derivative_table(aircraft, heights=heights, solver=solver), None

@@ -125,7 +125,7 @@ def _secant(f, x0: float, slope: float | None, step: float, tol: float, max_iter
 def solve_trim(geometry: AircraftGeometry, *, CL_target: float, height: float | None,
                control: str | None = TRIM_CONTROL, alpha_guess: float = math.radians(5.0),
                deflection_guess: float = 0.0, jacobian_guess=None, tol: float = 1e-7,
-               max_iter: int = 12) -> TrimPoint:
+               max_iter: int = 12, solver=None) -> TrimPoint:
     """Trim ``geometry`` to ``CL_target`` (and C_m = 0 with ``control``, if the configuration
     has it) at ``height`` [m] (None = free air). Raises SolverError if trim is not found,
     GeometryError (from the solver) if the trimmed attitude puts a point at the ground.
@@ -134,8 +134,12 @@ def solve_trim(geometry: AircraftGeometry, *, CL_target: float, height: float | 
     that alpha. The lattice at one alpha is assembled once
     (:func:`groundeffect.aero3d.assemble_vlm`); deflections only tilt normals, so the inner
     iterations cost one LU each. ``jacobian_guess`` (a previous TrimPoint's ``jacobian``:
-    [[dCL_trim/dalpha, dCm/ddelta]]) supplies the first slopes."""
-    from groundeffect.aero3d import assemble_vlm, solve_assembled
+    [[dCL_trim/dalpha, dCm/ddelta]]) supplies the first slopes. ``solver``: an
+    :class:`~groundeffect.derivatives.aero_solver.AeroSolver` (default: the vortex lattice)."""
+    from groundeffect.derivatives.aero_solver import vlm_solver
+
+    solver = vlm_solver() if solver is None else solver
+    assemble_vlm, solve_assembled = solver.assemble, solver.solve_assembled
 
     if not (isinstance(CL_target, (int, float)) and math.isfinite(CL_target)):
         raise InputError(f"CL_target = {CL_target!r} must be a finite number")

@@ -103,10 +103,11 @@ class VLMDerivatives:
     table: DerivativeTable
 
 
-def _solver():
-    from groundeffect.aero3d import solve_vlm
+def _solver(solver=None):
+    """The aerodynamic solver (:mod:`.aero_solver`; default: the vortex lattice)."""
+    from groundeffect.derivatives.aero_solver import vlm_solver
 
-    return solve_vlm
+    return vlm_solver() if solver is None else solver
 
 
 def quarter_chord_x(surface: LiftingSurface) -> float:
@@ -125,17 +126,19 @@ def _downwash(solution, tail: LiftingSurface, k: int) -> float:
 
 def derivatives_at(geometry: AircraftGeometry, *, z: float, CL_0: float, profile_CD: float,
                    control: str | None = TRIM_CONTROL, steps: Steps = Steps(),
-                   trim: TrimPoint | None = None, alphadot: str = "aircraft"
+                   trim: TrimPoint | None = None, alphadot: str = "aircraft", solver=None
                    ) -> HeightDerivatives:
-    """Trim at z = H / c_ref and differentiate there (module docstring)."""
+    """Trim at z = H / c_ref and differentiate there (module docstring); ``solver``: see
+    :mod:`groundeffect.derivatives.aero_solver` (default: the vortex lattice)."""
     if not (math.isfinite(z) and z > 0):
         raise InputError(f"height z = H/c_bar = {z!r} must be finite and > 0")
-    solve_vlm = _solver()
+    solver = _solver(solver)
+    solve_vlm, assemble_vlm = solver.solve, solver.assemble
+    solve_assembled_cases = solver.solve_assembled_cases
     c = geometry.c_ref
     H = z * c
     if trim is None:
-        trim = solve_trim(geometry, CL_target=CL_0, height=H, control=control)
-    from groundeffect.aero3d import assemble_vlm, solve_assembled_cases
+        trim = solve_trim(geometry, CL_target=CL_0, height=H, control=control, solver=solver)
 
     g, a0 = trim.geometry, trim.alpha
     da = steps.alpha
@@ -225,14 +228,15 @@ def _check_height(zk) -> float:
 
 
 def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: float | None,
-                              steps: Steps, control: str | None, alphadot: str):
+                              steps: Steps, control: str | None, alphadot: str,
+                              solver=None):
     """Trim in free air, fix the profile drag, then trim and differentiate at each height from
     the highest down (each trim starts from the one above). Returns (free, profile_CD, results)
     with results in descending z."""
     g = _check_reference(aircraft)
     zs = [_check_height(zk) for zk in zs]
     CL_0 = aircraft.parameters.CL_0
-    free = solve_trim(g, CL_target=CL_0, height=None, control=control)
+    free = solve_trim(g, CL_target=CL_0, height=None, control=control, solver=solver)
     if profile_CD is None:
         profile_CD = _profile_drag(aircraft, free)
     results = []
@@ -241,29 +245,31 @@ def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: floa
         trim = solve_trim(g, CL_target=CL_0, height=zk * g.c_ref, control=control,
                           alpha_guess=guess.alpha,
                           deflection_guess=0.0 if math.isnan(guess.deflection)
-                          else guess.deflection, jacobian_guess=guess.jacobian)
+                          else guess.deflection, jacobian_guess=guess.jacobian, solver=solver)
         results.append(derivatives_at(g, z=zk, CL_0=CL_0, profile_CD=profile_CD,
                                       control=control, steps=steps, trim=trim,
-                                      alphadot=alphadot))
+                                      alphadot=alphadot, solver=solver))
     return free, float(profile_CD), results
 
 
 def solve_vlm_derivatives(aircraft, *, heights: Sequence[float] | None = None,
                           profile_CD: float | None = None, steps: Steps = Steps(),
-                          control: str | None = TRIM_CONTROL, alphadot: str = "aircraft"
-                          ) -> VLMDerivatives:
+                          control: str | None = TRIM_CONTROL, alphadot: str = "aircraft",
+                          solver=None) -> VLMDerivatives:
     """Derivatives of ``aircraft`` (geometry + [trim] CL_0, CD_0) at ``heights`` (z = H/c_bar;
-    default Table A1's 10, 5, 2, 1, 0.5). See the module docstring for the method."""
+    default Table A1's 10, 5, 2, 1, 0.5). See the module docstring for the method;
+    ``solver``: the vortex lattice by default, or the panel method (:mod:`.aero_solver`)."""
     zs = list(DEFAULT_HEIGHTS if heights is None else heights)
     if len(zs) < 2:
         raise InputError(f"a derivative table needs at least 2 heights, got {zs}; give e.g. "
                          "--heights 10,5,2,1,0.5")
     free, profile_CD, results = _derivatives_down_heights(
-        aircraft, zs, profile_CD=profile_CD, steps=steps, control=control, alphadot=alphadot)
+        aircraft, zs, profile_CD=profile_CD, steps=steps, control=control, alphadot=alphadot,
+        solver=solver)
     how = "alpha and elevator" if free.control else "alpha alone"
     table = DerivativeTable.from_sets(
         [r.set for r in results],
-        source=f"vortex lattice (C_L0 = {aircraft.parameters.CL_0:g}, trimmed in {how}; "
+        source=f"{_solver(solver).label} (C_L0 = {aircraft.parameters.CL_0:g}, trimmed in {how}; "
                f"CD_0 = {profile_CD:.4f} profile + induced)")
     return VLMDerivatives(heights=tuple(results), free_air=free, profile_CD=profile_CD,
                           table=table)
@@ -271,18 +277,20 @@ def solve_vlm_derivatives(aircraft, *, heights: Sequence[float] | None = None,
 
 def solve_vlm_derivative_set(aircraft, z: float, *, profile_CD: float | None = None,
                              steps: Steps = Steps(), control: str | None = TRIM_CONTROL,
-                             alphadot: str = "aircraft") -> HeightDerivatives:
+                             alphadot: str = "aircraft", solver=None) -> HeightDerivatives:
     """The derivatives at one height z (a table needs two); same method and profile drag as
     :func:`solve_vlm_derivatives`."""
     _, _, results = _derivatives_down_heights(
-        aircraft, [z], profile_CD=profile_CD, steps=steps, control=control, alphadot=alphadot)
+        aircraft, [z], profile_CD=profile_CD, steps=steps, control=control, alphadot=alphadot,
+        solver=solver)
     return results[0]
 
 
-def build_derivative_table(aircraft, *, heights: Sequence[float] | None = None
-                           ) -> DerivativeTable:
-    """The :class:`DerivativeTable` of ``aircraft`` computed by the vortex lattice."""
-    return solve_vlm_derivatives(aircraft, heights=heights).table
+def build_derivative_table(aircraft, *, heights: Sequence[float] | None = None,
+                           solver=None) -> DerivativeTable:
+    """The :class:`DerivativeTable` of ``aircraft`` computed by the vortex lattice (or
+    ``solver``)."""
+    return solve_vlm_derivatives(aircraft, heights=heights, solver=solver).table
 
 
 # --------------------------------------------------------------------------- sweeps for figures
@@ -302,10 +310,10 @@ class AlphaSweep:
 
 def sweep_alpha(geometry: AircraftGeometry, *, alphas: Sequence[float],
                 heights: Sequence[float | None], with_hs: bool = False,
-                steps: Steps = Steps()) -> AlphaSweep:
+                steps: Steps = Steps(), solver=None) -> AlphaSweep:
     """C_L, C_D, C_m (and HS) of ``geometry`` at each alpha [rad] and height z (None = free
     air), controls as configured."""
-    solve_vlm = _solver()
+    solve_vlm = _solver(solver).solve
     a = np.asarray(alphas, dtype=float)
     zs = np.array([np.nan if z is None else float(z) for z in heights])
     shape = (zs.size, a.size)
@@ -346,7 +354,7 @@ def neutral_point(geometry: AircraftGeometry, *, CL_0: float, height: float | No
                   control: str | None = TRIM_CONTROL, steps: Steps = Steps()) -> float:
     """Stick-fixed neutral point h_n = h_cg - C_malpha / C_Lalpha [fraction of c_ref from the
     wing's MAC leading edge] at the trim to ``CL_0`` at ``height`` [m] (None: free air)."""
-    solve_vlm = _solver()
+    solve_vlm = _solver().solve
     trim = solve_trim(geometry, CL_target=CL_0, height=height, control=control)
     sp = solve_vlm(trim.geometry, alpha=trim.alpha + steps.alpha, height=height)
     sm = solve_vlm(trim.geometry, alpha=trim.alpha - steps.alpha, height=height)
