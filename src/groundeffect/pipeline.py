@@ -44,7 +44,8 @@ class ReportOptions:
     streamline_heights: the streamline panels of Fig. 2 (free air added). vlm_alpha_deg,
     vlm_sweep_heights: the vortex-lattice sweep of Fig. 4 (free air added; heights below the
     lowest table height are left out). vlm_heights: heights of the vortex-lattice derivative
-    table (None: Table A1's 10, 5, 2, 1, 0.5).
+    table (None: Table A1's 10, 5, 2, 1, 0.5). aero_source: the 3D aerodynamics of that table
+    and sweep, 'vlm' (vortex lattice, default) or 'panel' (3D panel method with thickness).
     locus_heights: heights z of the root loci vs gain (the paper's Figs. 6 and 7: 10 and 1).
     V_R_max: largest controller gain of the root loci [rad/s^2/m]. T_v: controller lead [s].
     flare_V_R: the nominal flare gain [rad/s^2/m] (Figs. 8, 9); flare_gains: the gains of
@@ -65,8 +66,12 @@ class ReportOptions:
     vlm_alpha_deg: tuple[float, float, float] = (-4.0, 12.0, 2.0)
     vlm_sweep_heights: tuple[float, ...] = (2.0, 1.0, 0.5)
     vlm_heights: Optional[tuple[float, ...]] = None
+    aero_source: str = "vlm"
 
     def __post_init__(self) -> None:
+        if self.aero_source not in ("vlm", "panel"):
+            raise InputError(f"--source {self.aero_source!r} is unknown for the report's 3D "
+                             "aerodynamics; use vlm or panel")
         for name in ("modes_heights", "locus_heights", "flare_gains", "section_heights",
                      "streamline_heights", "vlm_sweep_heights"):
             values = getattr(self, name)
@@ -913,10 +918,14 @@ def stage_vlm(inputs: ReportInputs, done: Mapping[str, StageOutput]) -> StageOut
     from groundeffect.derivatives.vlm_table import solve_vlm_derivatives, sweep_alpha
     from groundeffect.report import tables as T
 
+    from groundeffect.derivatives.aero_solver import solver_for
+
     opts = inputs.options
     aircraft = inputs.aircraft
+    solver = solver_for(opts.aero_source, base_dir=None if aircraft.source is None
+                        else Path(aircraft.source).parent)
     try:
-        result = solve_vlm_derivatives(aircraft, heights=opts.vlm_heights)
+        result = solve_vlm_derivatives(aircraft, heights=opts.vlm_heights, solver=solver)
     except GroundEffectError as exc:
         used = ("10, 5, 2, 1, 0.5" if opts.vlm_heights is None
                 else ", ".join(f"{z:g}" for z in opts.vlm_heights))
@@ -927,12 +936,14 @@ def stage_vlm(inputs: ReportInputs, done: Mapping[str, StageOutput]) -> StageOut
                               if z >= table.z_min - 1e-12)
     a0, a1, da = opts.vlm_alpha_deg
     alphas = np.radians(np.arange(a0, a1 + 0.5 * da, da))
-    sweep = sweep_alpha(aircraft.geometry, alphas=alphas, heights=heights, with_hs=True)
+    sweep = sweep_alpha(aircraft.geometry, alphas=alphas, heights=heights, with_hs=True,
+                        solver=solver)
     data = VLMResults(derivatives=result, sweep=sweep, sweep_heights=heights)
 
     paper = load_aircraft(None).derivatives
     tables = [T.derivative_table(table, name="vlm_derivatives",
-                                 title=f"Derivatives computed by the vortex lattice ({table.source})")]
+                                 title=f"Derivatives computed by the {solver.label} "
+                                       f"({table.source})")]
     if inputs.config_label.startswith("embedded default"):
         tables.append(T.comparison_table(
             paper, table, name="table_A1_comparison",

@@ -60,3 +60,21 @@ def test_panel_refuses_a_flat_section(run_cli, tmp_path):
     vtu = tmp_path / "x.vtu"
     code, _, err = run_cli("panel", str(cfg), "--alpha-deg", "4", "--vtk", str(vtu))
     assert code == 2 and "thickness" in err and not vtu.exists()
+
+
+@pytest.mark.slow  # about a minute on a loaded 2-core machine (the default 1,000-panel mesh)
+def test_derivatives_source_panel_one_height_and_bad_source(run_cli):
+    """One height (no table): the panel method's derivative set at z = 1 through the same
+    trim; an unknown source is refused."""
+    code, out, err = run_cli("derivatives", "--source", "panel", "--heights", "1", "--json")
+    assert code == 0, err
+    d = json.loads(out)
+    cl0 = d["CL_0"][0] if isinstance(d["CL_0"], list) else d["CL_0"]
+    assert cl0 == pytest.approx(1.8, abs=1e-6)
+    code, _, err = run_cli("derivatives", "--source", "panels", "--json")
+    assert code == 2 and "panel" in err
+
+
+def test_report_refuses_an_unknown_source(run_cli, tmp_path):
+    code, _, err = run_cli("report", "--source", "lattice", "--out", str(tmp_path / "r"))
+    assert code == 2 and "vlm or panel" in err and not (tmp_path / "r").exists()

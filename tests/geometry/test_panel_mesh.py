@@ -106,8 +106,8 @@ def test_flat_or_too_thin_sections_and_coarse_meshes_are_refused():
     g12 = AircraftGeometry((LiftingSurface("wing", tuple(
         WingSection(y, 1.0, 0.0, camber=camber_from_airfoil("NACA 0012")) for y in (0.0, 4.0))),),
         S_ref=8.0, c_ref=1.0, b_ref=8.0, x_cg=0.25)
-    with pytest.raises(InputError, match="at least 4"):
-        build_panel_mesh(g12, n_chord=3)
+    with pytest.raises(InputError, match="at least 5"):
+        build_panel_mesh(g12, n_chord=4)
     with pytest.raises(InputError, match="at least 2"):
         build_panel_mesh(g12, n_span=1)
 

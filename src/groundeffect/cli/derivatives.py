@@ -37,8 +37,9 @@ def derivatives_command(
         help="Configuration file (same as --config).", show_default=False)] = None,
     source: Annotated[Optional[str], typer.Option(
         "--source", help="Where the derivatives come from: 'paper' (the configuration's "
-                         "[derivatives] table; Table A1 for the default aircraft) or 'vlm' "
-                         "(computed by the vortex lattice from the geometry).")] = None,
+                         "[derivatives] table; Table A1 for the default aircraft), 'vlm' "
+                         "(computed by the vortex lattice from the geometry) or 'panel' (by "
+                         "the 3D panel method with thickness; about a minute).")] = None,
     heights: Annotated[Optional[str], typer.Option(
         "--heights", help="Comma-separated heights z = H/c_bar, e.g. 10,5,2,1,0.5; default: "
                           "the table's own heights.")] = None,

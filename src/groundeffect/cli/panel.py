@@ -15,8 +15,8 @@ from groundeffect.errors import InputError
 
 
 def _check_counts(chordwise: Optional[int], spanwise: Optional[int]) -> None:
-    if chordwise is not None and chordwise < 4:
-        raise InputError(f"--chordwise {chordwise}: the panel method needs at least 4 panels "
+    if chordwise is not None and chordwise < 5:
+        raise InputError(f"--chordwise {chordwise}: the panel method needs at least 5 panels "
                          "per side of a section (a coarser mesh gives a meaningless solution); "
                          "e.g. --chordwise 20")
     if spanwise is not None and spanwise < 2:

@@ -75,6 +75,10 @@ def report_command(
     heights: Annotated[Optional[str], typer.Option(
         "--heights", help="Heights z = H/c_bar of the vortex-lattice derivative table, e.g. "
                           "10,5,2,1 (default: Table A1's 10,5,2,1,0.5).")] = None,
+    source: Annotated[str, typer.Option(
+        "--source", help="3D aerodynamics of the derivative table and Fig. 4: 'vlm' (vortex "
+                         "lattice) or 'panel' (3D panel method with thickness, slower).")]
+        = "vlm",
     config: ConfigOption = None,
     json: JsonOption = False,
 ) -> None:
@@ -90,7 +94,7 @@ def report_command(
     from groundeffect.pipeline import ReportOptions
 
     options = ReportOptions(vlm_heights=None if heights is None
-                            else tuple(parse_heights(heights)))
+                            else tuple(parse_heights(heights)), aero_source=source)
     inputs = make_inputs(resolve_config(config_file, config), options)
     tty = sys.stdout.isatty() and sys.stderr.isatty()
     if tty and not quiet and not json:

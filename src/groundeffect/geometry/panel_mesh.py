@@ -151,9 +151,9 @@ def build_panel_mesh(geometry: AircraftGeometry, *, n_chord: int = DEFAULT_CHORD
     """Closed half-model mesh of every surface of ``geometry`` (module docstring).
     ``n_chord``: panels per side of a section; ``n_span``: panels per half span (None: each
     surface's own ``n_span``); ``control_deflections`` [rad] by name override the geometry's."""
-    if int(n_chord) != n_chord or n_chord < 4:
+    if int(n_chord) != n_chord or n_chord < 5:
         raise InputError(f"chordwise panels {n_chord!r} per side: the panel method needs at "
-                         "least 4 (a coarser mesh gives a meaningless solution); e.g. 20")
+                         "least 5 (a coarser mesh gives a meaningless solution); e.g. 20")
     if n_span is not None and (int(n_span) != n_span or n_span < 2):
         raise InputError(f"spanwise panels {n_span!r}: the panel method needs at least 2 per "
                          "half span; e.g. 16")
