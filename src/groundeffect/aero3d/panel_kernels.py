@@ -194,9 +194,7 @@ def _potential_kernel_py(points, center, lax, max_, nax, local, area, diam, copi
         for j in range(N):
             far2 = (far * diam[j]) ** 2
             out2 = (BLEND * far * diam[j]) ** 2
-            for k in range(4):
-                xs[k] = local[j, k, 0]
-                ys[k] = local[j, k, 1]
+            loaded = False
             b = 0.0
             c = 0.0
             for q in range(K):
@@ -217,6 +215,11 @@ def _potential_kernel_py(points, center, lax, max_, nax, local, area, diam, copi
                     w = (rr / diam[j] - far) / ((BLEND - 1.0) * far)
                     b += w * bf
                     c += w * cf
+                if not loaded:
+                    for k in range(4):
+                        xs[k] = local[j, k, 0]
+                        ys[k] = local[j, k, 1]
+                    loaded = True
                 px = dx * lax[j, 0] + dy * lax[j, 1] + dz * lax[j, 2]
                 py = dx * max_[j, 0] + dy * max_[j, 1] + dz * max_[j, 2]
                 is_self = q == 0 and self_index[i] == j

@@ -51,6 +51,12 @@ __all__ = ["WAKE_LENGTH", "PanelReference", "PanelSystem", "PanelSolution", "ass
 #: Length of the flat wake panels, in multiples of the body's largest extent.
 WAKE_LENGTH = 200.0
 
+#: From this many unknowns on, the system is solved by GMRES (block-Jacobi preconditioned by
+#: spanwise strip, relative residual 1e-10) instead of an LU factorisation: a few tens of
+#: O(N^2) products replace (2/3) N^3 operations (37 iterations at 4,025 panels in ground effect).
+ITERATIVE_PANELS = 2000
+GMRES_TOL = 1e-10
+
 
 @dataclass(frozen=True)
 class PanelReference:
@@ -76,8 +82,9 @@ class PanelSystem:
     """A mesh placed at (alpha, H) with its factorised influence matrix.
 
     ``vertices`` (V, 3) ground frame; ``panels``/``wake``: :class:`PanelGeometry` of body and
-    wake panels (ground frame); ``B`` (N, N): source potential influence; ``lu``: LU factors of
-    the doublet matrix with the Kutta condition folded in; ``grad_index`` (N, K) and
+    wake panels (ground frame); ``B`` (N, N): source potential influence; ``C`` (N, N): the
+    doublet matrix with the Kutta condition folded in; ``lu``: its LU factors (None: solved by
+    GMRES, see :data:`ITERATIVE_PANELS`); ``grad_index`` (N, K) and
     ``grad_coef`` (N, K, 3): surface-gradient operator (grad mu_i = sum_k coef (mu_k - mu_i),
     index -1 = the panel's own mirror image, padding has zero coefficients)."""
 
@@ -90,7 +97,8 @@ class PanelSystem:
     panels: PanelGeometry = field(repr=False)
     wake: PanelGeometry = field(repr=False)
     B: np.ndarray = field(repr=False)
-    lu: tuple = field(repr=False)
+    C: np.ndarray = field(repr=False)
+    lu: tuple | None = field(repr=False)
     grad_index: np.ndarray = field(repr=False)
     grad_coef: np.ndarray = field(repr=False)
 
@@ -227,9 +235,10 @@ def _wake_panels(verts: np.ndarray, mesh: SurfaceMesh, panels: PanelGeometry,
 
 
 def assemble_panel(mesh: SurfaceMesh, reference: PanelReference, *, alpha: float,
-                   height: float | None) -> PanelSystem:
+                   height: float | None, iterative: bool | None = None) -> PanelSystem:
     """Place ``mesh`` at ``alpha`` [rad], ``height`` [m] (None: free air), build the influence
-    matrices (images included) and factorise the Dirichlet system."""
+    matrices (images included) and factorise the Dirichlet system (``iterative``: solve by
+    GMRES instead; None: from :data:`ITERATIVE_PANELS` unknowns on)."""
     if not isinstance(mesh, SurfaceMesh):
         raise InputError(f"mesh must be a SurfaceMesh, got {type(mesh).__name__}")
     verts, cg = _place(mesh, reference, float(alpha), height)
@@ -251,15 +260,14 @@ def assemble_panel(mesh: SurfaceMesh, reference: PanelReference, *, alpha: float
     if not (np.all(np.isfinite(C)) and np.all(np.isfinite(B))):
         raise SolverError("panel influence matrix holds non-finite values; check the mesh for "
                           "degenerate or coincident panels")
-    with _one_blas_thread():  # threaded getrf is far slower on a loaded 2-core machine
-        lu = scipy.linalg.lu_factor(C, check_finite=False)
-    d = np.abs(np.diag(lu[0]))
-    if d.min() <= 1e-12 * d.max():
-        raise SolverError("panel system is singular; check the mesh for coincident panels")
+    if iterative is None:
+        iterative = n >= ITERATIVE_PANELS
+    lu = None if iterative else _factor(C)
     gi, gc = _gradient_operator(panels, mesh)
     return PanelSystem(mesh=mesh, reference=reference, alpha=float(alpha),
                        height=None if height is None else float(height), cg=cg,
-                       vertices=verts, panels=panels, wake=wake, B=B, lu=lu, grad_index=gi,
+                       vertices=verts, panels=panels, wake=wake, B=B, C=C, lu=lu,
+                       grad_index=gi,
                        grad_coef=gc)
 
 
@@ -275,8 +283,58 @@ def solve_assembled_panel(system: PanelSystem, q_hats: Sequence[float] = (0.0,)
     c_ref = system.reference.c_ref
     onsets = [onset_velocity(p.center, system.cg, q, c_ref) for q in qs]
     sigma = np.stack([-np.sum(o * p.n, axis=1) for o in onsets], axis=1)  # (N, K)
-    mu = scipy.linalg.lu_solve(system.lu, -system.B @ sigma, check_finite=False)
+    rhs = -system.B @ sigma
+    mu = _solve(system, rhs)
     return [_post(system, mu[:, k], sigma[:, k], onsets[k], qs[k]) for k in range(len(qs))]
+
+
+def _factor(C: np.ndarray):
+    with _one_blas_thread():  # threaded getrf is far slower on a loaded 2-core machine
+        lu = scipy.linalg.lu_factor(C, check_finite=False)
+    d = np.abs(np.diag(lu[0]))
+    if d.min() <= 1e-12 * d.max():
+        raise SolverError("panel system is singular; check the mesh for coincident panels")
+    return lu
+
+
+def _solve(system: PanelSystem, rhs: np.ndarray) -> np.ndarray:
+    """mu (N, K) for right-hand sides (N, K): LU, or GMRES per column (falling back to LU if
+    it does not converge)."""
+    if system.lu is not None:
+        with _one_blas_thread():
+            return scipy.linalg.lu_solve(system.lu, rhs, check_finite=False)
+    import scipy.sparse.linalg as spla
+
+    C = system.C
+    blocks = _blocks(system.mesh)
+    inverses = [np.linalg.inv(C[np.ix_(b, b)]) for b in blocks]
+
+    def precondition(v):
+        out = np.empty_like(v)
+        for b, inv in zip(blocks, inverses):
+            out[b] = inv @ v[b]
+        return out
+
+    M = spla.LinearOperator(C.shape, matvec=precondition, dtype=float)
+    out = np.empty_like(rhs)
+    for k in range(rhs.shape[1]):
+        x, info = spla.gmres(C, rhs[:, k], M=M, rtol=GMRES_TOL, atol=0.0, restart=200,
+                             maxiter=5)
+        if info != 0:
+            with _one_blas_thread():
+                return scipy.linalg.lu_solve(_factor(C), rhs, check_finite=False)
+        out[:, k] = x
+    return out
+
+
+def _blocks(mesh: SurfaceMesh, size: int = 256) -> list[np.ndarray]:
+    """Panel index blocks of the block-Jacobi preconditioner: each spanwise strip (the strong
+    chordwise coupling round a section), the rest in runs of at most ``size`` panels."""
+    si = mesh.strip_index
+    out = [np.flatnonzero(si == k) for k in np.unique(si[si >= 0])]
+    rest = np.flatnonzero(si < 0)
+    out += [rest[i:i + size] for i in range(0, rest.size, size)]
+    return [b for b in out if b.size]
 
 
 def solve_panel(mesh: SurfaceMesh, reference: PanelReference, *, alpha: float,

@@ -1,0 +1,57 @@
+"""The panel system solved by GMRES (block-Jacobi by strip) equals the LU solution; the
+solution does not depend on the panel ordering; a wing's wake strength is its circulation."""
+
+import numpy as np
+import pytest
+
+from groundeffect.aero3d.panel_aircraft import reference_of
+from groundeffect.aero3d.panel_solver import assemble_panel, solve_assembled_panel
+from groundeffect.geometry.panel_mesh import build_panel_mesh
+from groundeffect.geometry.surface_mesh import SurfaceMesh
+
+from panel_wings import rectangular_wing
+
+
+@pytest.fixture(scope="module")
+def case():
+    g = rectangular_wing(6.0, "NACA 4412", n_span=10)
+    return g, build_panel_mesh(g, n_chord=10)
+
+
+@pytest.mark.parametrize("height", [None, 0.3])
+def test_gmres_equals_lu(case, height):
+    g, m = case
+    a = solve_assembled_panel(assemble_panel(m, reference_of(g), alpha=0.07, height=height,
+                                             iterative=False), [0.0, 0.1])
+    b = solve_assembled_panel(assemble_panel(m, reference_of(g), alpha=0.07, height=height,
+                                             iterative=True), [0.0, 0.1])
+    for x, y in zip(a, b):
+        assert np.abs(x.mu - y.mu).max() < 1e-8
+        assert x.CL == pytest.approx(y.CL, abs=1e-9)
+
+
+def test_panel_ordering_does_not_matter(case):
+    g, m = case
+    perm = np.random.default_rng(1).permutation(m.n_panels)
+    inv = np.argsort(perm)
+    shuffled = SurfaceMesh(
+        vertices=m.vertices, quads=m.quads[perm], symmetric=True,
+        wake_upper=inv[m.wake_upper], wake_lower=inv[m.wake_lower], wake_nodes=m.wake_nodes,
+        surface_names=m.surface_names, surface_index=m.surface_index[perm],
+        strip_index=m.strip_index[perm], strip_y=m.strip_y, strip_width=m.strip_width,
+        strip_chord=m.strip_chord, strip_c4=m.strip_c4, strip_surface=m.strip_surface)
+    a = solve_assembled_panel(assemble_panel(m, reference_of(g), alpha=0.07, height=0.4))[0]
+    b = solve_assembled_panel(assemble_panel(shuffled, reference_of(g), alpha=0.07,
+                                             height=0.4))[0]
+    np.testing.assert_allclose(b.mu[inv], a.mu, atol=1e-10)
+    assert b.CL == pytest.approx(a.CL, abs=1e-10) and b.CDi == pytest.approx(a.CDi, abs=1e-12)
+    np.testing.assert_allclose(b.strip_cl, a.strip_cl, atol=1e-10)
+
+
+def test_lift_from_pressure_matches_the_wake_circulation(case):
+    """Free air: Kutta-Joukowski on the wake strengths (lift per span = rho V Gamma, Gamma =
+    mu_wake) against the pressure-integrated lift, within the mesh's discretisation (2 %)."""
+    g, m = case
+    s = solve_assembled_panel(assemble_panel(m, reference_of(g), alpha=0.07, height=None))[0]
+    CL_gamma = 2.0 * 2.0 * np.sum(s.mu_wake * m.strip_width) / g.S_ref
+    assert s.CL == pytest.approx(CL_gamma, rel=0.02)
