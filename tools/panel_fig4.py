@@ -6,7 +6,11 @@ HS = C_Lz - (C_mz / C_malpha) C_Lalpha (Eq. 4) by central differences at each al
 crossing C_L is where HS changes sign (linear interpolation). Sectional evidence: mid-span c_l
 of the wing at each height against free air, from the panel method.
 
-    PYTHONPATH=src python tools/panel_fig4.py [--chordwise 20]
+    PYTHONPATH=src python tools/panel_fig4.py [--chordwise 20] [--flap-deg 0]
+
+``--flap-deg 0`` (flap retracted, a different configuration, not a tuning) reaches the lower
+C_L where the paper puts HS < 0. Trim to C_L0 in free air sets the elevator; with the flap up
+and C_L0 = 1.8 that trim may need a large angle.
 """
 
 from __future__ import annotations
@@ -23,6 +27,8 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--chordwise", type=int, default=20)
     ap.add_argument("--alphas-deg", default="-2,0,2,4,6,8,10,12")
+    ap.add_argument("--flap-deg", type=float, default=None,
+                    help="set the wing flap to this deflection (default: as configured, 20)")
     args = ap.parse_args()
     from groundeffect.config import load_aircraft
     from groundeffect.derivatives.aero_solver import panel_solver, vlm_solver
@@ -31,6 +37,8 @@ def main() -> None:
 
     ac = load_aircraft(None)
     g = ac.geometry
+    if args.flap_deg is not None:
+        g = with_deflection(g, "flap", math.radians(args.flap_deg))
     alphas = np.radians([float(a) for a in args.alphas_deg.split(",")])
     heights = (2.0, 1.0, 0.5)
     print(f"load average {os.getloadavg()}")

@@ -23,6 +23,7 @@ def test_no_flow_through_the_ground(body):
     g = np.array([[x, y, 0.0] for x in np.linspace(-5, 5, 11) for y in np.linspace(-3, 3, 7)])
     v = field_velocity(s, g)
     assert np.abs(v).max() > 1e-2  # the body disturbs the flow there
+    print(f"max |w| on the ground {np.abs(v[:, 2]).max():.1e} V (max |v| {np.abs(v).max():.3f})")
     assert np.abs(v[:, 2]).max() < 1e-10
 
 
@@ -33,6 +34,7 @@ def test_image_equals_explicit_mirror_body(body):
                        quads=np.concatenate([body.quads, body.quads[:, ::-1] + len(verts)]))
     s2 = solve_panel(both, REF, alpha=0.0, height=None)
     n = body.n_panels
+    print(f"image vs explicit mirror: max |d mu| {np.abs(s2.mu[:n] - s.mu).max():.1e}")
     assert np.abs(s2.mu[:n] - s.mu).max() < 1e-8
     assert np.abs(s2.Cp[:n] - s.Cp).max() < 1e-8
 
@@ -44,6 +46,7 @@ def test_ground_effect_decays_like_image_dipoles(body):
     d = {H: solve_panel(body, REF, alpha=ALPHA, height=H) for H in (8.0, 16.0)}
     cm_order = np.log2((d[8.0].Cm - free.Cm) / (d[16.0].Cm - free.Cm))
     cl_order = np.log2((d[8.0].CL - free.CL) / (d[16.0].CL - free.CL))
+    print(f"ground effect decay H = 8 -> 16: C_m order {cm_order:.2f}, C_L order {cl_order:.2f}")
     assert cm_order == pytest.approx(3.0, abs=0.3)
     assert cl_order == pytest.approx(4.0, abs=0.3)
 
