@@ -24,6 +24,8 @@ import tracemalloc
 
 import numpy as np
 
+from bench_vlm import best  # noqa: E402  (benchmarks/ is on sys.path when run as a script)
+
 ALPHA = np.radians(4.0)
 GiB = 1024 ** 3
 
@@ -55,15 +57,6 @@ def wing(n_span: int):
     from panel_wings import rectangular_wing
 
     return rectangular_wing(6.0, "NACA 0012", n_span=n_span)
-
-
-def best(fn, repeat: int):
-    out, times = None, []
-    for _ in range(repeat):
-        t = time.perf_counter()
-        out = fn()
-        times.append(time.perf_counter() - t)
-    return out, min(times)
 
 
 def split(n_chord: int, n_span: int, height, repeat: int) -> dict:

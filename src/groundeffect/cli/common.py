@@ -19,6 +19,17 @@ ConfigOption = Annotated[
                  show_default=False),
 ]
 JsonOption = Annotated[bool, typer.Option("--json", help="Print one JSON object on stdout.")]
+GeometryConfigArgument = Annotated[
+    Optional[Path],
+    typer.Argument(help="Configuration file with geometry (.toml or .avl; same as --config).",
+                   show_default=False),
+]
+AlphaDegOption = Annotated[
+    float,
+    typer.Option("--alpha-deg", help="Angle of attack [deg], nose up; the geometry is rotated "
+                                     "about the c.g., the freestream stays parallel to the "
+                                     "ground."),
+]
 
 
 def emit_json(obj: Any) -> None:

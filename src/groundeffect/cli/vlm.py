@@ -9,7 +9,8 @@ from typing import Annotated, Optional
 import typer
 
 from groundeffect.cli import app
-from groundeffect.cli.common import ConfigOption, JsonOption, emit_json, load_config, resolve_config
+from groundeffect.cli.common import (AlphaDegOption, ConfigOption, GeometryConfigArgument,
+                                     JsonOption, emit_json, load_config, resolve_config)
 from groundeffect.errors import InputError
 
 
@@ -31,12 +32,8 @@ def parse_deflections(items: list[str] | None) -> dict[str, float]:
 
 @app.command("vlm")
 def vlm_command(
-    config_file: Annotated[Optional[Path], typer.Argument(
-        help="Configuration file with geometry (.toml or .avl; same as --config).",
-        show_default=False)] = None,
-    alpha_deg: Annotated[float, typer.Option(
-        "--alpha-deg", help="Angle of attack [deg], nose up; the geometry is rotated about the "
-                            "c.g., the freestream stays parallel to the ground.")] = ...,
+    config_file: GeometryConfigArgument = None,
+    alpha_deg: AlphaDegOption = ...,
     height: Annotated[Optional[float], typer.Option(
         "--height", help="Height z = H/c_bar of the wing's mean quarter-chord point above the "
                          "ground; omitted: free air (an .avl file's ground plane, iZsym = 1, "
