@@ -55,3 +55,21 @@ def test_lift_from_pressure_matches_the_wake_circulation(case):
     s = solve_assembled_panel(assemble_panel(m, reference_of(g), alpha=0.07, height=None))[0]
     CL_gamma = 2.0 * 2.0 * np.sum(s.mu_wake * m.strip_width) / g.S_ref
     assert s.CL == pytest.approx(CL_gamma, rel=0.02)
+
+
+def test_strip_pressure_and_figures(case, tmp_path):
+    """The strip's C_p split by surface: the upper surface of a lifting section has the lower
+    pressure; the figures draw exactly those values."""
+    from groundeffect.aero3d.panel_sections import strip_pressure
+    from groundeffect.report.figures_panel import plot_planform_cp, plot_strip_cp
+
+    g, m = case
+    s = solve_assembled_panel(assemble_panel(m, reference_of(g), alpha=0.07, height=0.4))[0]
+    st = strip_pressure(s, y=0.0)
+    assert st.upper.sum() == st.Cp.size // 2
+    assert np.all((st.x_over_c > 0) & (st.x_over_c < 1))
+    assert st.Cp[st.upper].mean() < st.Cp[~st.upper].mean()
+    fig = plot_strip_cp(st)
+    ys = np.concatenate([-line.get_ydata() for line in fig.axes[0].get_lines()])
+    np.testing.assert_allclose(np.sort(ys), np.sort(st.Cp))
+    plot_planform_cp(s).savefig(tmp_path / "p.png")
