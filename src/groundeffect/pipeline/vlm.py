@@ -135,7 +135,7 @@ def stage_vlm(inputs: ReportInputs, done: Mapping[str, StageOutput]) -> StageOut
          if aircraft.geometry.tails else
          C.not_judged("tail_downwash_drop", "the configuration has no tail")),
     )
-    summary = (f"VLM table at z = {', '.join(f'{z:g}' for z in table.z[::-1])}: HS = "
+    summary = (f"{solver.label} table at z = {', '.join(f'{z:g}' for z in table.z[::-1])}: HS = "
                + ", ".join(f"{v:.2f}" for v in hs[::-1])
                + f"; sweep {len(heights)} heights x {sweep.alpha.size} angles")
     figures = figures_vlm.vlm_figures(fig_data, wing=aircraft.geometry.wing.name,
