@@ -29,6 +29,7 @@ def main() -> None:
     ap.add_argument("--alphas-deg", default="-2,0,2,4,6,8,10,12")
     ap.add_argument("--flap-deg", type=float, default=None,
                     help="set the wing flap to this deflection (default: as configured, 20)")
+    ap.add_argument("--plot", default=None, help="write HS vs C_L of both methods to this .png")
     args = ap.parse_args()
     from groundeffect.config import load_aircraft
     from groundeffect.derivatives.aero_solver import panel_solver, vlm_solver
@@ -41,12 +42,14 @@ def main() -> None:
         g = with_deflection(g, "flap", math.radians(args.flap_deg))
     alphas = np.radians([float(a) for a in args.alphas_deg.split(",")])
     heights = (2.0, 1.0, 0.5)
+    sweeps = {}
     print(f"load average {os.getloadavg()}")
     for name, solver in (("vlm", vlm_solver()), ("panel", panel_solver(n_chord=args.chordwise))):
         t0 = time.time()
         free = solve_trim(g, CL_target=ac.parameters.CL_0, height=None, solver=solver)
         gt = with_deflection(g, free.control, free.deflection)
         sw = sweep_alpha(gt, alphas=alphas, heights=heights, with_hs=True, solver=solver)
+        sweeps[solver.label] = sw
         print(f"\n{name}: elevator at its free-air trim {math.degrees(free.deflection):+.2f} deg "
               f"({time.time() - t0:.0f} s wall)")
         for i, z in enumerate(heights):
@@ -57,6 +60,13 @@ def main() -> None:
             print(f"  z = {z:g}  C_L:HS  {row}")
             print(f"          HS changes sign at C_L = "
                   f"{', '.join(f'{c:.2f}' for c in cross) if cross else 'none in this range'}")
+    if args.plot:
+        from groundeffect.files import save_figure
+        from groundeffect.report.figures_panel import plot_hs_vs_cl
+
+        flap = "as configured" if args.flap_deg is None else f"flap {args.flap_deg:g} deg"
+        print(save_figure(plot_hs_vs_cl(sweeps, title=f"Paper's aircraft ({flap}): HS vs C_L"),
+                          args.plot, dpi=120))
     # sectional evidence: mid-span c_l vs height at low and high alpha (panel method)
     from groundeffect.aero3d.panel_aircraft import solve_panel_aircraft
 

@@ -73,3 +73,17 @@ def test_strip_pressure_and_figures(case, tmp_path):
     ys = np.concatenate([-line.get_ydata() for line in fig.axes[0].get_lines()])
     np.testing.assert_allclose(np.sort(ys), np.sort(st.Cp))
     plot_planform_cp(s).savefig(tmp_path / "p.png")
+
+
+def test_hs_vs_cl_figure_draws_the_sweeps():
+    from groundeffect.derivatives.vlm_table import AlphaSweep
+    from groundeffect.report.figures_panel import plot_hs_vs_cl
+
+    a = np.radians([0.0, 4.0])
+    sw = AlphaSweep(alpha=a, z=np.array([np.nan, 0.5]), CL=np.array([[0.1, 0.5], [0.2, 0.6]]),
+                    CD=np.zeros((2, 2)), Cm=np.zeros((2, 2)),
+                    HS=np.array([[np.nan, np.nan], [-0.1, 0.2]]))
+    fig = plot_hs_vs_cl({"panel method": sw})
+    line = fig.axes[0].get_lines()[0]
+    np.testing.assert_allclose(line.get_xdata(), [0.2, 0.6])
+    np.testing.assert_allclose(line.get_ydata(), [-0.1, 0.2])

@@ -61,3 +61,31 @@ def plot_planform_cp(solution, *, title: str | None = None):
     fig.colorbar(sc, ax=axes, label="C_p")
     fig.suptitle(title or "C_p over the planform")
     return fig
+
+
+def plot_hs_vs_cl(sweeps: dict, *, paper_crossing: float | None = 1.3,
+                  title: str | None = None):
+    """HS (Eq. 4) against C_L at each sweep height, one line style per method: ``sweeps``
+    maps a label ('vortex lattice', 'panel method') to an
+    :class:`~groundeffect.derivatives.vlm_table.AlphaSweep` computed with ``with_hs=True``;
+    the paper's crossing C_L is marked."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(7.5, 4.8), constrained_layout=True)
+    colors = ("tab:blue", "tab:green", "tab:red", "tab:purple")
+    styles = ("--", "-", ":")
+    for m, (label, sw) in enumerate(sweeps.items()):
+        for i, z in enumerate(sw.z):
+            if np.isnan(z):
+                continue
+            ax.plot(sw.CL[i], sw.HS[i], styles[m % 3], marker="o", ms=3,
+                    color=colors[i % len(colors)], label=f"{label}, z = {z:g}")
+    ax.axhline(0.0, color="k", lw=0.8)
+    if paper_crossing is not None:
+        ax.axvline(paper_crossing, color="gray", lw=0.8, ls="-.",
+                   label=f"paper: HS = 0 at C_L = {paper_crossing:g}")
+    ax.set_xlabel("C_L")
+    ax.set_ylabel("HS (> 0: unstable in height)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    ax.set_title(title or "Height stability against lift coefficient")
+    return fig
