@@ -73,19 +73,30 @@ def test_lift_at_4_deg_in_free_air_with_its_induced_angle(af):
 
 def test_thin_limit_approaches_the_vortex_lattice():
     """AR 10, alpha 4 deg, free air: C_L alpha (= C_L / alpha, symmetric sections) and the
-    Trefftz induced drag differ from the VLM less and less as t/c goes 12 -> 6 -> 3 %."""
+    Trefftz induced drag differ from the converged VLM (16 x 40 per half) less and less as t/c
+    goes 12 -> 6 -> 3 %, and linearly in t/c: the fit through the three extrapolates to no
+    difference at t/c = 0 (the thin surface), as thin-airfoil theory's lift slope grows about
+    linearly with thickness."""
+    import dataclasses
+
     a = np.radians(4.0)
-    v = solve_vlm(rectangular_wing(10.0, "NACA 0012", n_span=20), alpha=a, height=None)
+    g = rectangular_wing(10.0, "NACA 0012", n_span=40)
+    g = dataclasses.replace(g, surfaces=(dataclasses.replace(g.surfaces[0], n_chord=16),))
+    v = solve_vlm(g, alpha=a, height=None)
     d_cla, d_cdi = [], []
     for af in ("NACA 0012", "NACA 0006", "NACA 0003"):
         p = solve_panel_aircraft(rectangular_wing(10.0, af, n_span=20), alpha=a, height=None,
                                  n_chord=48)
         d_cla.append(p.CL / v.CL - 1.0)
         d_cdi.append(p.CDi / v.CDi - 1.0)
-    print(f"C_Lalpha vs VLM: {np.round(d_cla, 4)}; CDi: {np.round(d_cdi, 4)} (t/c 12, 6, 3 %)")
-    assert d_cla[0] > d_cla[1] > d_cla[2] > -0.01  # thickness raises the lift slope
-    assert d_cdi[0] > d_cdi[1] > d_cdi[2] > -0.01
-    assert d_cla[2] < 0.03 and d_cdi[2] < 0.03  # CDi ~ CL^2: twice the C_L difference
+    tc = np.array([0.12, 0.06, 0.03])
+    at0 = np.polyfit(tc, d_cla, 1)[1]
+    print(f"C_Lalpha vs VLM: {np.round(d_cla, 4)}; CDi: {np.round(d_cdi, 4)} (t/c 12, 6, 3 %); "
+          f"C_Lalpha difference extrapolated to t/c = 0: {at0:+.4f}")
+    assert d_cla[0] > d_cla[1] > d_cla[2] > 0.0  # thickness raises the lift slope
+    assert d_cdi[0] > d_cdi[1] > d_cdi[2] > 0.0
+    assert d_cla[2] < 0.035 and d_cdi[2] < 0.07  # CDi ~ CL^2: about twice the C_L difference
+    assert abs(at0) < 0.01
 
 
 def test_thick_flap_against_the_vortex_lattice():

@@ -81,7 +81,13 @@ def test_flap_deflected_as_a_thick_section():
 
 @pytest.mark.parametrize("deck", ["glider.avl", "paper_aircraft.avl"])
 def test_avl_decks_get_their_thickness(deck):
+    import dataclasses
+
     g = load_aircraft(EXAMPLES / deck).geometry
+    if any(s.vertical for s in g.surfaces):  # the glider's fin: refused, so mesh without it
+        with pytest.raises(GeometryError, match="vertical"):
+            build_panel_mesh(g, n_chord=8, n_span=6)
+        g = dataclasses.replace(g, surfaces=tuple(s for s in g.surfaces if not s.vertical))
     m = build_panel_mesh(g, n_chord=8, n_span=6)
     wing = m.quads[m.surface_index == 0]
     v = m.vertices[np.unique(wing)]

@@ -9,15 +9,18 @@ Each section's contour comes from its airfoil: the camber line's name (``"NACA 2
 The contour's trailing edge is closed and it is re-panelled with ``n_chord`` panels per side,
 cosine-spaced in arc length (clustered at both edges). Between sections the contour points,
 leading edge, chord and twist are interpolated linearly in y; sections stay parallel to the
-x-z plane (as in AVL). Twist and incidence turn a section nose up about its leading edge.
+x-z plane (as in AVL). Twist and incidence turn a section nose up about its leading edge (the
+thick sections are always twisted geometrically, whatever the lattice's incidence rule).
+Vertical surfaces (fins, endplates) are refused.
 
 Trailing-edge controls are deflected as thick sections: contour points aft of the hinge
 (x/c = 1 - chord_fraction) turn about the hinge point on the mean line by gain * deflection
 (trailing edge down positive), a sharp knuckle; the stations at the control's span ends are
 mesh nodes, and the strips just outside them take the step.
 
-Spanwise stations: ``n_span`` panels per half (default: the surface's), half-cosine (fine at
-the tip) for a symmetric surface with cosine spacing, cosine otherwise, uniform on request;
+Spanwise stations: ``n_span`` panels per half (default: the surface's), by the surface's spacing
+rounded to AVL's nearest kind (half-cosine fine at the tip for a symmetric surface's
+"cosine", cosine, sine, uniform; per-section AVL intervals are not followed);
 section and control breaks are snapped onto stations. A symmetric configuration is a half
 model (open on y = 0); the outer tip is closed by a flat cap in its section plane.
 """
@@ -31,7 +34,8 @@ import numpy as np
 
 from groundeffect.errors import GeometryError, InputError
 from groundeffect.geometry.airfoil import Airfoil, load_section
-from groundeffect.geometry.planform import AircraftGeometry, LiftingSurface
+from groundeffect.geometry.planform import (AircraftGeometry, LiftingSurface,
+                                            spacing_parameter)
 from groundeffect.geometry.surface_mesh import SurfaceMesh
 
 __all__ = ["DEFAULT_CHORD_PANELS", "MIN_THICKNESS", "build_panel_mesh", "surface_airfoil"]
@@ -87,9 +91,14 @@ def _stations(surface: LiftingSurface, n_span: int) -> np.ndarray:
     ys = np.array([s.y for s in surface.sections])
     y0, y1 = ys[0], ys[-1]
     u = np.linspace(0.0, 1.0, n_span + 1)
-    if surface.span_spacing == "cosine" and surface.symmetric and y0 == 0.0:
-        y = y1 * np.sin(0.5 * np.pi * u)
-    elif surface.span_spacing == "cosine":
+    # AVL's spacing parameter, rounded to its nearest kind: -2 sine fine at the tip (our
+    # "cosine" on a symmetric surface), +-1 cosine, 2 sine fine at the root, 0/3 uniform
+    p = round(spacing_parameter(surface.span_spacing, span_of_symmetric=surface.symmetric))
+    if p == -2:
+        y = y0 + (y1 - y0) * np.sin(0.5 * np.pi * u)
+    elif p == 2:
+        y = y0 + (y1 - y0) * (1.0 - np.cos(0.5 * np.pi * u))
+    elif abs(p) == 1:
         y = y0 + 0.5 * (y1 - y0) * (1.0 - np.cos(np.pi * u))
     else:
         y = y0 + (y1 - y0) * u
@@ -164,6 +173,10 @@ def build_panel_mesh(geometry: AircraftGeometry, *, n_chord: int = DEFAULT_CHORD
             raise InputError(f"control {name!r} is not in the geometry; known: "
                              f"{', '.join(sorted(known)) or 'none'}")
     for s in geometry.surfaces:
+        if s.vertical:
+            raise GeometryError(f"surface {s.name!r} is vertical (a fin or an endplate); the "
+                                "panel method meshes horizontal surfaces only so far: leave it "
+                                "out of the configuration or use the vortex lattice")
         if not s.symmetric or s.sections[0].y != 0.0:
             raise GeometryError(f"surface {s.name!r}: the panel method meshes symmetric surfaces "
                                 "that start at y = 0 (a half model); this one is not")
