@@ -15,7 +15,6 @@ from dataclasses import dataclass, field
 from typing import Mapping
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator, interp1d
 
 from groundeffect.derivatives.height_stability import height_stability
 from groundeffect.errors import InputError
@@ -191,6 +190,9 @@ class DerivativeTable:
         cached = self._interpolants.get(name)
         if cached is not None:
             return cached
+        from scipy.interpolate import PchipInterpolator, interp1d  # here: loading a table needs
+        # no scipy (groundeffect vlm on a deck never interpolates)
+
         y = self.columns[name]
         if self.method == "pchip-log":
             f = PchipInterpolator(np.log(self.z), y, extrapolate=True)
@@ -216,7 +218,8 @@ class DerivativeTable:
                 bad = lo if lo < self.z_min - tol else hi
                 raise InputError(f"height z = {bad:g} is outside the derivative table "
                                  f"[{self.z_min:g}, {self.z_max:g}]; choose a height inside it, "
-                                 "add heights to the table, or allow extrapolation")
+                                 "compute the derivatives there (--source vlm), or pass "
+                                 "--extrapolate")
         return zz
 
     def value(self, name: str, z, *, extrapolate: bool = False):
