@@ -77,4 +77,4 @@ def test_derivatives_source_panel_one_height_and_bad_source(run_cli):
 
 def test_report_refuses_an_unknown_source(run_cli, tmp_path):
     code, _, err = run_cli("report", "--source", "lattice", "--out", str(tmp_path / "r"))
-    assert code == 2 and "vlm or panel" in err and not (tmp_path / "r").exists()
+    assert code == 2 and "paper, vlm, panel" in err and not (tmp_path / "r").exists()

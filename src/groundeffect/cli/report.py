@@ -104,6 +104,11 @@ def report_command(
     inputs = make_inputs(resolve_config(config_file, config))
     inputs = dataclasses.replace(inputs, options=report_options(
         inputs.aircraft, paper=inputs.paper_aircraft, heights=zs, **plan))
+    from groundeffect.derivatives.sources import SOURCES
+    from groundeffect.errors import InputError
+
+    if source is not None and source not in SOURCES:
+        raise InputError(f"--source {source!r} is unknown; use one of {', '.join(SOURCES)}")
     if source == "panel":  # the paper's stages' 3D aerodynamics on the panel method too
         inputs = dataclasses.replace(inputs, options=dataclasses.replace(
             inputs.options, aero_source="panel"))
