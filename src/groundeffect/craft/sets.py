@@ -200,7 +200,7 @@ def _compute_vlm(aircraft, zs: list[float], cached: dict) -> dict[float, dict]:
     free, profile_CD, results = _derivatives_down_heights(
         aircraft, zs, profile_CD=None, steps=Steps(), control=TRIM_CONTROL,
         alphadot="aircraft", guess=_guess_above(cached, max(zs), g.c_ref))
-    solve_vlm = _solver()
+    solve_vlm = _solver().solve  # the vortex lattice (an AeroSolver since the panel merge)
     sp = solve_vlm(free.geometry, alpha=free.alpha + ALPHA_STEP, height=None)
     sm = solve_vlm(free.geometry, alpha=free.alpha - ALPHA_STEP, height=None)
     h_cg = results[0].h_cg if results else float("nan")
