@@ -89,6 +89,18 @@ def trim_clearance(trim, c_ref: float, *, margin: float = CLEARANCE_MARGIN) -> C
 
     if trim.height is None:
         raise GeometryError("clearance needs a height; this trim point is in free air")
+    if not hasattr(trim.solution, "lattice"):  # the panel method: its placed thick mesh
+        placed_panels = trim.solution.system
+        v = placed_panels.vertices
+        k = int(np.argmin(v[:, 2]))
+        q = int(np.flatnonzero((placed_panels.mesh.quads == k).any(axis=1))[0])
+        surface = placed_panels.mesh.surface_names[placed_panels.mesh.surface_index[q]]
+        p = v[k]
+        return Clearance(clearance_m=float(p[2]), point_m=(float(p[0]), float(p[1]),
+                                                            float(p[2])),
+                         surface=str(surface), height_m=float(trim.height),
+                         alpha=float(trim.alpha), c_ref=float(c_ref),
+                         margin_m=float(margin * c_ref))
     lat = trim.solution.lattice
     defl = lat.deflection_vector(trim.solution.control_deflections)
     placed = place_lattice(trim.geometry, lat, alpha=trim.alpha, height=trim.height,
