@@ -20,6 +20,17 @@ ConfigOption = Annotated[
                  show_default=False),
 ]
 JsonOption = Annotated[bool, typer.Option("--json", help="Print one JSON object on stdout.")]
+GeometryConfigArgument = Annotated[
+    Optional[Path],
+    typer.Argument(help="Configuration file with geometry (.toml or .avl; same as --config).",
+                   show_default=False),
+]
+AlphaDegOption = Annotated[
+    float,
+    typer.Option("--alpha-deg", help="Angle of attack [deg], nose up; the geometry is rotated "
+                                     "about the c.g., the freestream stays parallel to the "
+                                     "ground."),
+]
 
 
 def emit_json(obj: Any) -> None:
@@ -89,9 +100,10 @@ def resolve_config(positional: Optional[Path], option: Optional[Path]) -> Option
 
 # --------------------------------------------------------------------------- aircraft commands
 SourceOption = Annotated[Optional[str], typer.Option(
-    "--source", help="Derivatives from: 'paper' (the configuration's [derivatives] table) or "
-                     "'vlm' (computed from its geometry at the heights asked for, cached); "
-                     "default: the file's table if it has one, else the vortex lattice.")]
+    "--source", help="Derivatives from: 'paper' (the configuration's [derivatives] table), "
+                     "'vlm' (computed from its geometry at the heights asked for, cached) or "
+                     "'panel' (the 3D panel method with thickness; slower); default: the "
+                     "file's table if it has one, else the vortex lattice.")]
 NoCacheOption = Annotated[bool, typer.Option(
     "--no-cache", help="Recompute the derivatives instead of reading the on-disk cache "
                        "($GROUNDEFFECT_CACHE_DIR, else ~/.cache/groundeffect).")]

@@ -108,10 +108,11 @@ class VLMDerivatives:
     table: DerivativeTable
 
 
-def _solver():
-    from groundeffect.aero3d import solve_vlm
+def _solver(solver=None):
+    """The aerodynamic solver (:mod:`.aero_solver`; default: the vortex lattice)."""
+    from groundeffect.derivatives.aero_solver import vlm_solver
 
-    return solve_vlm
+    return vlm_solver() if solver is None else solver
 
 
 def quarter_chord_x(surface: LiftingSurface) -> float:
@@ -151,10 +152,10 @@ def _pair(solve: Callable[[float], Any], x: float, step: float) -> _Pair:
 
 
 def _ground_pairs(geometry: AircraftGeometry, *, alpha: float, z: float,
-                  steps: Steps) -> tuple[_Pair, _Pair]:
+                  steps: Steps, solver=None) -> tuple[_Pair, _Pair]:
     """Solutions either side of (alpha, z): in alpha at constant H, in z at constant alpha (step
     proportional to z)."""
-    solve_vlm, c = _solver(), geometry.c_ref
+    solve_vlm, c = _solver(solver).solve, geometry.c_ref
     in_alpha = _pair(lambda a: solve_vlm(geometry, alpha=a, H=z * c), alpha, steps.alpha)
     in_z = _pair(lambda zz: solve_vlm(geometry, alpha=alpha, H=zz * c), z,
                  steps.z_rel * z)
@@ -163,20 +164,22 @@ def _ground_pairs(geometry: AircraftGeometry, *, alpha: float, z: float,
 
 def derivatives_at(geometry: AircraftGeometry, *, z: float, CL_0: float, profile_CD: float,
                    control: str | None = TRIM_CONTROL, steps: Steps = Steps(),
-                   trim: TrimPoint | None = None, alphadot: str = "aircraft"
+                   trim: TrimPoint | None = None, alphadot: str = "aircraft", solver=None
                    ) -> HeightDerivatives:
-    """Trim at z = H / c_ref and differentiate there (module docstring)."""
+    """Trim at z = H / c_ref and differentiate there (module docstring); ``solver``: see
+    :mod:`groundeffect.derivatives.aero_solver` (default: the vortex lattice)."""
     if not (math.isfinite(z) and z > 0):
         raise InputError(f"height z = H/c_bar = {z!r} must be finite and > 0")
-    solve_vlm = _solver()
+    solver = _solver(solver)
+    solve_vlm, assemble_vlm = solver.solve, solver.assemble
+    solve_assembled_cases = solver.solve_assembled_cases
     c = geometry.c_ref
     H = z * c
     if trim is None:
-        trim = solve_trim(geometry, CL_target=CL_0, H=H, control=control)
-    from groundeffect.aero3d import assemble_vlm, solve_assembled_cases
+        trim = solve_trim(geometry, CL_target=CL_0, H=H, control=control, solver=solver)
 
     g, a0 = trim.geometry, trim.alpha
-    in_alpha, in_z = _ground_pairs(g, alpha=a0, z=z, steps=steps)
+    in_alpha, in_z = _ground_pairs(g, alpha=a0, z=z, steps=steps, solver=solver)
     system = trim.system if trim.system is not None else assemble_vlm(g, alpha=a0, H=H)
     defl = trim.solution.control_deflections
     in_q = _Pair(*solve_assembled_cases(system, [steps.q_hat, -steps.q_hat],
@@ -257,7 +260,7 @@ def _check_height(zk) -> float:
 
 def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: float | None,
                               steps: Steps, control: str | None, alphadot: str,
-                              guess: TrimPoint | None = None):
+                              guess: TrimPoint | None = None, solver=None):
     """Trim in free air, fix the profile drag, then trim and differentiate at each height from
     the highest down (each trim starts from the one above); a trim that leaves less ground
     clearance than :mod:`groundeffect.derivatives.clearance` asks is refused. Returns (free, profile_CD, results)
@@ -266,7 +269,7 @@ def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: floa
     g = _check_reference(aircraft)
     zs = [_check_height(zk) for zk in zs]
     CL_0 = aircraft.parameters.CL_0
-    free = solve_trim(g, CL_target=CL_0, H=None, control=control)
+    free = solve_trim(g, CL_target=CL_0, H=None, control=control, solver=solver)
     if profile_CD is None:
         profile_CD = _profile_drag(aircraft, free)
     results = []
@@ -276,7 +279,8 @@ def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: floa
             trim = solve_trim(g, CL_target=CL_0, H=zk * g.c_ref, control=control,
                               alpha_guess=start.alpha,
                               deflection_guess=0.0 if math.isnan(start.deflection)
-                              else start.deflection, jacobian_guess=start.jacobian)
+                              else start.deflection, jacobian_guess=start.jacobian,
+                              solver=solver)
         except GeometryError as exc:
             above = results[-1].clearance if results else None
             hint = (f"; the lowest valid height is about z = {above.lowest_valid_z:.3g} (from "
@@ -288,46 +292,50 @@ def _derivatives_down_heights(aircraft, zs: Sequence[float], *, profile_CD: floa
         clearance = check_clearance(trim_clearance(trim, g.c_ref),
                                     results[-1].clearance if results else None)
         hd = derivatives_at(g, z=zk, CL_0=CL_0, profile_CD=profile_CD, control=control,
-                            steps=steps, trim=trim, alphadot=alphadot)
+                            steps=steps, trim=trim, alphadot=alphadot, solver=solver)
         results.append(dataclasses.replace(hd, clearance=clearance))
     return free, float(profile_CD), results
 
 
 def solve_vlm_derivatives(aircraft, *, heights: Sequence[float] | None = None,
                           profile_CD: float | None = None, steps: Steps = Steps(),
-                          control: str | None = TRIM_CONTROL, alphadot: str = "aircraft"
-                          ) -> VLMDerivatives:
+                          control: str | None = TRIM_CONTROL, alphadot: str = "aircraft",
+                          solver=None) -> VLMDerivatives:
     """Derivatives of ``aircraft`` (geometry + [trim] CL_0, CD_0) at ``heights`` (z = H/c_bar;
-    default Table A1's 10, 5, 2, 1, 0.5). See the module docstring for the method."""
+    default Table A1's 10, 5, 2, 1, 0.5). See the module docstring for the method;
+    ``solver``: the vortex lattice by default, or the panel method (:mod:`.aero_solver`)."""
     zs = list(DEFAULT_HEIGHTS if heights is None else heights)
     if len(zs) < 2:
         raise InputError(f"a derivative table needs at least 2 heights, got {zs}; give e.g. "
                          "--heights 10,5,2,1,0.5")
     free, profile_CD, results = _derivatives_down_heights(
-        aircraft, zs, profile_CD=profile_CD, steps=steps, control=control, alphadot=alphadot)
+        aircraft, zs, profile_CD=profile_CD, steps=steps, control=control, alphadot=alphadot,
+        solver=solver)
     how = "alpha and elevator" if free.control else "alpha alone"
     table = DerivativeTable.from_sets(
         [r.set for r in results],
-        source=f"vortex lattice (C_L0 = {aircraft.parameters.CL_0:g}, trimmed in {how}; "
-               f"CD_0 = {profile_CD:.4f} profile + induced)")
+        source=f"{_solver(solver).label} (C_L0 = {aircraft.parameters.CL_0:g}, trimmed in "
+               f"{how}; CD_0 = {profile_CD:.4f} profile + induced)")
     return VLMDerivatives(heights=tuple(results), free_air=free, profile_CD=profile_CD,
                           table=table)
 
 
 def solve_vlm_derivative_set(aircraft, z: float, *, profile_CD: float | None = None,
                              steps: Steps = Steps(), control: str | None = TRIM_CONTROL,
-                             alphadot: str = "aircraft") -> HeightDerivatives:
+                             alphadot: str = "aircraft", solver=None) -> HeightDerivatives:
     """The derivatives at one height z (a table needs two); same method and profile drag as
     :func:`solve_vlm_derivatives`."""
     _, _, results = _derivatives_down_heights(
-        aircraft, [z], profile_CD=profile_CD, steps=steps, control=control, alphadot=alphadot)
+        aircraft, [z], profile_CD=profile_CD, steps=steps, control=control, alphadot=alphadot,
+        solver=solver)
     return results[0]
 
 
-def build_derivative_table(aircraft, *, heights: Sequence[float] | None = None
-                           ) -> DerivativeTable:
-    """The :class:`DerivativeTable` of ``aircraft`` computed by the vortex lattice."""
-    return solve_vlm_derivatives(aircraft, heights=heights).table
+def build_derivative_table(aircraft, *, heights: Sequence[float] | None = None,
+                           solver=None) -> DerivativeTable:
+    """The :class:`DerivativeTable` of ``aircraft`` computed by the vortex lattice (or
+    ``solver``)."""
+    return solve_vlm_derivatives(aircraft, heights=heights, solver=solver).table
 
 
 # --------------------------------------------------------------------------- sweeps for figures
@@ -347,9 +355,9 @@ class AlphaSweep:
 
 def sweep_alpha(geometry: AircraftGeometry, *, alphas: Sequence[float],
                 z: Sequence[float | None], with_hs: bool = False,
-                steps: Steps = Steps()) -> AlphaSweep:
-    """C_L, C_D, C_m (and HS) of ``geometry`` at each alpha [rad] and height ``z`` = H/c_bar
-    (None = free air), controls as configured."""
+                steps: Steps = Steps(), solver=None) -> AlphaSweep:
+    """C_L, C_D, C_m (and HS) of ``geometry`` at each alpha [rad] and height z (None = free
+    air), controls as configured."""
     from groundeffect.aero3d import assemble_vlm, solve_assembled
     from groundeffect.geometry.lattice import build_lattice
 
@@ -358,6 +366,9 @@ def sweep_alpha(geometry: AircraftGeometry, *, alphas: Sequence[float],
     def solve_vlm(geometry, *, alpha, H):  # = aero3d.solve_vlm on the shared lattice
         return solve_assembled(assemble_vlm(geometry, alpha=alpha, H=H,
                                             lattice=lattice))
+
+    if solver is not None and solver.name != "vlm":
+        solve_vlm = solver.solve  # noqa: F811 - another aerodynamic solver
 
     a = np.asarray(alphas, dtype=float)
     zs = np.array([np.nan if zk is None else float(zk) for zk in z])
@@ -371,7 +382,7 @@ def sweep_alpha(geometry: AircraftGeometry, *, alphas: Sequence[float],
             CL[i, j], CD[i, j], Cm[i, j] = s.CL, s.CD, s.Cm
             if with_hs and H is not None:
                 in_alpha, in_z = _ground_pairs(geometry, alpha=float(al), z=float(z),
-                                               steps=steps)
+                                               steps=steps, solver=solver)
                 HS[i, j] = height_stability(in_alpha.d("CL"), in_z.d("CL"), in_alpha.d("Cm"),
                                             in_z.d("Cm"))
     return AlphaSweep(alpha=a, z=zs, CL=CL, CD=CD, Cm=Cm, HS=HS)
@@ -403,7 +414,7 @@ def neutral_point(geometry: AircraftGeometry, *, CL_0: float, H: float | None = 
                   control: str | None = TRIM_CONTROL, steps: Steps = Steps()) -> float:
     """Stick-fixed neutral point h_n = h_cg - C_malpha / C_Lalpha [fraction of c_ref from the
     wing's MAC leading edge] at the trim to ``CL_0`` at ``H`` [m] (None: free air)."""
-    solve_vlm = _solver()
+    solve_vlm = _solver().solve
     trim = solve_trim(geometry, CL_target=CL_0, H=H, control=control)
     in_alpha = _pair(lambda a: solve_vlm(trim.geometry, alpha=a, H=H), trim.alpha,
                      steps.alpha)
@@ -430,13 +441,15 @@ class VLMFigureData:
 
 def figure_data(aircraft, result: VLMDerivatives, *, paper: DerivativeTable | None,
                 z: Sequence[float | None] = FIG4_HEIGHTS,
-                alphas_deg: Sequence[float] = FIG4_ALPHAS_DEG) -> VLMFigureData:
+                alphas_deg: Sequence[float] = FIG4_ALPHAS_DEG, solver=None) -> VLMFigureData:
     """Compute what :func:`groundeffect.report.figures_vlm.vlm_figures` draws, for
-    ``derivatives --plot`` and the report alike; ``paper``: Table A1 for the comparison."""
+    ``derivatives --plot`` and the report alike; ``paper``: Table A1 for the comparison;
+    ``solver``: the vortex lattice by default (:mod:`.aero_solver`)."""
     g = _check_reference(aircraft)
     if result.free_air.control is not None:
         g = with_deflection(g, result.free_air.control, result.free_air.deflection)
-    sweep = sweep_alpha(g, alphas=np.radians(alphas_deg), z=z, with_hs=True)
+    sweep = sweep_alpha(g, alphas=np.radians(alphas_deg), z=z, with_hs=True,
+                        solver=solver)
     lowest = result.heights[-1]
     loading = {"free air, trimmed": result.free_air.solution,
                f"z = {lowest.z:g}, trimmed": lowest.trim.solution}

@@ -1,2 +1,3 @@
-"""Exports of our models to other tools: a JSBSim aircraft folder (:mod:`.jsbsim`) and the
-runner that flies it in JSBSim (:mod:`.jsbsim_run`, needs the optional ``jsbsim`` package)."""
+"""Exports of our models to other tools: a JSBSim aircraft folder (:mod:`.jsbsim`), the
+runner that flies it in JSBSim (:mod:`.jsbsim_run`, needs the optional ``jsbsim`` package), and
+panel-method surfaces as VTK files for ParaView (:mod:`.panel_vtk`)."""

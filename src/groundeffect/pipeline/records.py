@@ -29,7 +29,8 @@ class ReportOptions:
     streamline_heights: the streamline panels of Fig. 2 (free air added). vlm_alpha_deg,
     vlm_sweep_heights: the vortex-lattice sweep of Fig. 4 (free air added; heights below the
     lowest table height are left out). vlm_heights: heights of the vortex-lattice derivative
-    table (None: Table A1's 10, 5, 2, 1, 0.5).
+    table (None: Table A1's 10, 5, 2, 1, 0.5). aero_source: the 3D aerodynamics of that table
+    and the Fig. 4 sweep, 'vlm' (vortex lattice, default) or 'panel' (3D panel method).
     locus_heights: heights z of the root loci vs gain (the paper's Figs. 6 and 7: 10 and 1).
     V_R_max: largest controller gain of the root loci [rad/s^2/m]. T_v: controller lead [s].
     flare_V_R: the nominal flare gain [rad/s^2/m] (Figs. 8, 9); flare_gains: the gains of
@@ -50,8 +51,12 @@ class ReportOptions:
     vlm_alpha_deg: tuple[float, float, float] = (-4.0, 12.0, 2.0)
     vlm_sweep_heights: tuple[float, ...] = (2.0, 1.0, 0.5)
     vlm_heights: Optional[tuple[float, ...]] = None
+    aero_source: str = "vlm"
 
     def __post_init__(self) -> None:
+        if self.aero_source not in ("vlm", "panel"):
+            raise InputError(f"--source {self.aero_source!r} is unknown for the report's 3D "
+                             "aerodynamics; use vlm or panel")
         for name in ("modes_heights", "locus_heights", "flare_gains", "section_heights",
                      "streamline_heights", "vlm_sweep_heights"):
             values = getattr(self, name)

@@ -78,10 +78,14 @@ def stage_vlm(inputs: ReportInputs, done: Mapping[str, StageOutput]) -> StageOut
     """Vortex lattice on the configuration's geometry: the Table-A1-style derivative table
     (trimmed to C_L0 at each height), beside the paper's Table A1, the Fig. 4 sweep of C_L, C_m
     and HS against alpha at several heights, and the finite-wing and tail effects."""
+    from groundeffect.derivatives.aero_solver import solver_for
+
     opts = inputs.options
     aircraft = inputs.aircraft
+    solver = solver_for(opts.aero_source, base_dir=None if aircraft.source is None
+                        else Path(aircraft.source).parent)
     try:
-        result = solve_vlm_derivatives(aircraft, heights=opts.vlm_heights)
+        result = solve_vlm_derivatives(aircraft, heights=opts.vlm_heights, solver=solver)
     except GroundEffectError as exc:
         used = ("10, 5, 2, 1, 0.5" if opts.vlm_heights is None
                 else ", ".join(f"{z:g}" for z in opts.vlm_heights))
@@ -93,13 +97,14 @@ def stage_vlm(inputs: ReportInputs, done: Mapping[str, StageOutput]) -> StageOut
     a0, a1, da = opts.vlm_alpha_deg
     paper = load_aircraft(None).derivatives
     fig_data = figure_data(aircraft, result, paper=paper if inputs.embedded_default else None,
-                           z=heights, alphas_deg=np.arange(a0, a1 + 0.5 * da, da))
+                           z=heights, alphas_deg=np.arange(a0, a1 + 0.5 * da, da),
+                           solver=solver)
     data = VLMResults(derivatives=result, figures=fig_data, sweep_heights=heights)
     sweep = fig_data.sweep
 
     out_tables = [tables.derivative_table(
         table, name="vlm_derivatives",
-        title=f"Derivatives computed by the vortex lattice ({table.source})")]
+        title=f"Derivatives computed by the {solver.label} ({table.source})")]
     if inputs.embedded_default:
         out_tables.append(tables.comparison_table(
             paper, table, name="table_A1_comparison",
@@ -130,7 +135,7 @@ def stage_vlm(inputs: ReportInputs, done: Mapping[str, StageOutput]) -> StageOut
          if aircraft.geometry.tails else
          C.not_judged("tail_downwash_drop", "the configuration has no tail")),
     )
-    summary = (f"VLM table at z = {', '.join(f'{z:g}' for z in table.z[::-1])}: HS = "
+    summary = (f"{solver.label} table at z = {', '.join(f'{z:g}' for z in table.z[::-1])}: HS = "
                + ", ".join(f"{v:.2f}" for v in hs[::-1])
                + f"; sweep {len(heights)} heights x {sweep.alpha.size} angles")
     figures = figures_vlm.vlm_figures(fig_data, wing=aircraft.geometry.wing.name,
