@@ -43,6 +43,11 @@ def test_panel_json_keys_and_same_numbers_as_the_library(run_cli, paper_aircraft
     (["--height", "0.05"], "below the ground"),
     (["--height", "-1"], "--height"),
     (["--vtk", "out.txt"], ".vtu"),
+    (["--vtk", "/proc/out.vtu"], "--vtk"),
+    (["--q-hat", "1e308"], "--q-hat"),
+    (["--height", "1e16"], "--height"),
+    (["--chordwise", "100000"], "--chordwise"),
+    (["--alpha-deg", "nan"], "--alpha-deg"),
 ])
 def test_panel_bad_input_exit_2_one_line(run_cli, tmp_path, args, what):
     code, out, err = run_cli("panel", "--alpha-deg", "4", *args)

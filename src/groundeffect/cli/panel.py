@@ -11,11 +11,22 @@ import typer
 
 from groundeffect.cli import app
 from groundeffect.cli.common import (AlphaDegOption, ConfigOption, GeometryConfigArgument,
-                                     JsonOption, emit_json, load_config, resolve_config)
+                                     JsonOption, emit_json, load_config, number_flag,
+                                     output_path, require_finite_results, resolve_config)
 from groundeffect.errors import InputError
+from groundeffect.limits import ANGLE_DEG, N_SPAN, Q_HAT, Z
+
+#: Panels per section side: above this the dense system of a wing alone passes what 24 GiB
+#: holds (docs/panel_method.md, memory scaling).
+MAX_CHORDWISE = 200
 
 
 def _check_counts(chordwise: Optional[int], spanwise: Optional[int]) -> None:
+    if chordwise is not None and chordwise > MAX_CHORDWISE:
+        raise InputError(f"--chordwise {chordwise}: at most {MAX_CHORDWISE} panels per side of a "
+                         "section; e.g. --chordwise 20")
+    if spanwise is not None:
+        number_flag("--spanwise", spanwise, N_SPAN)
     if chordwise is not None and chordwise < 5:
         raise InputError(f"--chordwise {chordwise}: the panel method needs at least 5 panels "
                          "per side of a section (a coarser mesh gives a meaningless solution); "
@@ -54,21 +65,11 @@ def panel_command(
     c.g. and the sectional c_l, c_m, in or out of ground effect."""
     from groundeffect.cli.vlm import parse_deflections
 
-    if not math.isfinite(alpha_deg) or not abs(alpha_deg) < 90.0:
-        raise InputError(f"--alpha-deg {alpha_deg:g}: give a finite angle below 90 deg")
-    if height is not None and not (math.isfinite(height) and height > 0):
-        raise InputError(f"--height = {height:g} must be finite and > 0 (z = H/c_bar of the "
-                         "wing's mean quarter chord); omit it for free air")
-    if not math.isfinite(q_hat):
-        raise InputError(f"--q-hat {q_hat}: give a finite pitch rate q c_bar / V")
+    alpha_deg = number_flag("--alpha-deg", alpha_deg, ANGLE_DEG)
+    height = number_flag("--height", height, Z)
+    q_hat = number_flag("--q-hat", q_hat, Q_HAT)
     _check_counts(chordwise, spanwise)
-    if vtk is not None:
-        if vtk.suffix.lower() != ".vtu":
-            raise InputError(f"--vtk {vtk}: the file name must end in .vtu (VTK unstructured "
-                             "grid, readable by ParaView)")
-        if not (vtk.parent if str(vtk.parent) else Path(".")).is_dir():
-            raise InputError(f"--vtk {vtk}: folder {vtk.parent} does not exist; create it or "
-                             "choose another path")
+    output_path("--vtk", vtk, folder=False, suffixes=(".vtu",))
     path = resolve_config(config_file, config)
     aircraft = load_config(path)
     g = aircraft.geometry
@@ -86,6 +87,8 @@ def panel_command(
                                n_chord=DEFAULT_CHORD_PANELS if chordwise is None else chordwise,
                                n_span=spanwise,
                                base_dir=None if path is None else Path(path).parent)
+    require_finite_results("panel", {"CL": sol.CL, "CD": sol.CD, "Cm": sol.Cm,
+                                     "strip_cl": sol.strip_cl})
     wing = sol.strip_surface == 0
     strips = [{"y": float(y), "cl": float(cl), "cm": float(cm)}
               for y, cl, cm in zip(sol.strip_y[wing], sol.strip_cl[wing], sol.strip_cm[wing])]
