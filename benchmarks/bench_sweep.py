@@ -14,36 +14,14 @@ from __future__ import annotations
 import argparse
 import math
 import os
-import platform
 import sys
 import tempfile
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def machine() -> str:
-    cpu = platform.processor() or "?"
-    try:
-        for line in open("/proc/cpuinfo"):
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    try:
-        from threadpoolctl import threadpool_info
-
-        blas = ", ".join(f"{i['internal_api']} {i['num_threads']} threads"
-                         for i in threadpool_info())
-    except ImportError:
-        blas = "?"
-    import numba
-
-    load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
-    return (f"CPU: {cpu}; {os.cpu_count()} cores; numba threads {numba.get_num_threads()}; "
-            f"BLAS: {blas}; load average {load}")
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from machine import describe  # noqa: E402  (benchmarks/machine.py: CPU, threads, load)
 
 
 def main() -> None:
@@ -63,7 +41,7 @@ def main() -> None:
                      f'tail_volume = {{ start = 1.2, stop = 2.4, num = {n} }}\n'
                      f'tail.z_m = {{ start = 2.5, stop = 5.5, num = {m} }}\n')
     spec = load_sweep(sweep)
-    print(machine())
+    print(describe())
     print(f"sweep: {spec.n_cases} cases x {len(spec.heights)} heights "
           f"(outputs {', '.join(spec.outputs)})")
     runs = [(f"local pool, {w} worker{'s' if w > 1 else ''}", dict(workers=w))
