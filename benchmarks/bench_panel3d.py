@@ -112,7 +112,7 @@ def whole_process(n_chord: int, n_span: int) -> dict:
         "from panel_wings import rectangular_wing;"
         "from groundeffect.aero3d.panel_aircraft import solve_panel_aircraft;"
         f"g = rectangular_wing(6.0, 'NACA 0012', n_span={n_span});"
-        f"s = solve_panel_aircraft(g, alpha=np.radians(4.0), height=0.5, n_chord={n_chord});"
+        f"s = solve_panel_aircraft(g, alpha=np.radians(4.0), H=0.5, n_chord={n_chord});"
         "print(s.n_panels, s.CL)")
     import resource
 
