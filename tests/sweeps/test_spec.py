@@ -53,6 +53,8 @@ def test_latin_hypercube_is_reproducible_and_stratified(tmp_path):
     ("[parameters]\ntail_volume = [1e999]\n", "finite"),
     ("heights = [1.0]\n[parameters]\ntail_volume = [1.0]\n", "at least 2"),
     ("heights = [1.0, -1.0]\n[parameters]\ntail_volume = [1.0]\n", "heights"),
+    ("heights = [1.0, 1.0]\n[parameters]\ntail_volume = [1.0]\n", "distinct"),
+    ("heights = [1.0, 5e3]\n[parameters]\ntail_volume = [1.0]\n", "outside [0.001, 1000]"),
     ("sampling = \"sobol\"\n[parameters]\ntail_volume = [1.0]\n", "sampling"),
     ("outputs = [\"CL\"]\n[parameters]\ntail_volume = [1.0]\n", "outputs"),
     ("colour = 1\n[parameters]\ntail_volume = [1.0]\n", "unknown key"),

@@ -39,6 +39,7 @@ from typing import Any, Mapping
 from groundeffect.errors import ConfigError
 from groundeffect.files import read_text_file
 from groundeffect.inputs import typed_number
+from groundeffect.limits import Z
 
 SAMPLINGS = ("grid", "lhs")
 OUTPUTS = ("HS", "derivatives", "modes", "P_onset", "touchdown")
@@ -146,9 +147,10 @@ def _where(path: Path, key: str) -> str:
     return f"{path}: {key}"
 
 
-def _number(path: Path, key: str, value: Any) -> float:
-    """A number of the sweep file through the one number parser (:func:`typed_number`)."""
-    return typed_number(_where(path, key), value)
+def _number(path: Path, key: str, value: Any, bound=None) -> float:
+    """A number of the sweep file through the one number parser (:func:`typed_number`),
+    within ``bound`` (:mod:`groundeffect.limits`) when given."""
+    return typed_number(_where(path, key), value, bound)
 
 
 def _count(path: Path, key: str, value: Any, *, low: int, high: int) -> int:
@@ -254,10 +256,10 @@ def load_sweep(path: str | Path) -> SweepSpec:
     if not isinstance(heights, list) or len(heights) < 2:
         raise ConfigError(f"{path}: [sweep] heights must list at least 2 heights z = H/c_bar "
                           f"(a derivative table), got {heights!r}")
-    zs = tuple(_number(path, f"[sweep] heights[{i}]", z) for i, z in enumerate(heights))
-    if any(not 1e-3 <= z <= 100.0 for z in zs) or len(set(zs)) != len(zs):
-        raise ConfigError(f"{path}: [sweep] heights must be distinct, from 0.001 to 100 (z = "
-                          f"H/c_bar), got {list(zs)}")
+    zs = tuple(_number(path, f"[sweep] heights[{i}]", z, Z) for i, z in enumerate(heights))
+    if len(set(zs)) != len(zs):
+        raise ConfigError(f"{path}: [sweep] heights must be distinct (z = H/c_bar), got "
+                          f"{list(zs)}")
 
     outputs = sweep.get("outputs", list(DEFAULT_OUTPUTS))
     if not isinstance(outputs, list) or not outputs or any(o not in OUTPUTS for o in outputs):
