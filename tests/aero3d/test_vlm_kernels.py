@@ -143,7 +143,7 @@ def test_one_thread_and_two_threads_agree():
     bn = np.where((nxt >= 0)[:, None], b[np.minimum(nxt, 39)], b + [0.3, 0, 0])
     p = RNG.normal(size=(64, 3))
     args = (p, a, b, an, bn, nxt.astype(np.int64), True, True, 1e-9, 0.0,
-            np.full(64, -1, np.int64), np.zeros(40, np.int64))
+            np.full(64, -1, np.int64), np.zeros(40, np.int64), 1.0, 0.0, np.zeros(40), False)
     before = numba.get_num_threads()
     small = K.horseshoe_influence(p, a, b, an, bn, nxt, mirror_y=True, ground=True, core=1e-9)
     assert numba.get_num_threads() == before

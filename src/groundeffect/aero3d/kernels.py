@@ -46,14 +46,19 @@ FLOPS_PER_PAIR_COPY = 217
 _INV4PI = 1.0 / (4.0 * math.pi)
 
 
-def segment_influence(points, a, b, *, core: float = CORE) -> np.ndarray:
+def segment_influence(points, a, b, *, core: float = CORE, vortex_core=0.0,
+                      cored_ends: bool = True) -> np.ndarray:
     """Velocity (P, S, 3) at ``points`` of unit-circulation segments ``a`` -> ``b``.
 
     Closed form: |v| = (cos a1 - cos a2) / (4 pi d), d the distance to the segment's line.
+    ``vortex_core`` r_c [m] (scalar or (S,)): Leishman's core (AVL's VORVELC), |v| scaled by
+    d^2 / sqrt(d^4 + r_c^4); with ``cored_ends`` (AVL's bound segment) the distances to the
+    end points in the cosines are (|r|^4 + r_c^4)^(1/4) too; without (AVL's legs) they are not.
     """
     p = np.asarray(points, float)[:, None, :]
     a = np.asarray(a, float)[None, :, :]
     b = np.asarray(b, float)[None, :, :]
+    rc4 = np.broadcast_to(np.asarray(vortex_core, float), a.shape[1:2])[None, :] ** 4
     r1, r2, r0 = p - a, p - b, b - a
     cr = np.cross(r1, r2)
     c2 = np.sum(cr * cr, axis=-1)
@@ -61,68 +66,84 @@ def segment_influence(points, a, b, *, core: float = CORE) -> np.ndarray:
     n2 = np.linalg.norm(r2, axis=-1)
     l2 = np.sum(r0 * r0, axis=-1)
     bad = (c2 <= core * core * l2) | (n1 <= core) | (n2 <= core)
+    if cored_ends:
+        n1, n2 = (np.where(rc4 > 0, (n ** 4 + rc4) ** 0.25, n) for n in (n1, n2))
     with np.errstate(divide="ignore", invalid="ignore"):
-        k = np.sum(r0 * (r1 / n1[..., None] - r2 / n2[..., None]), axis=-1) / c2
+        k = np.sum(r0 * (r1 / n1[..., None] - r2 / n2[..., None]), axis=-1) / np.sqrt(
+            c2 * c2 + l2 * l2 * rc4)
     k = np.where(bad, 0.0, k) * _INV4PI
     return k[..., None] * np.where(bad[..., None], 0.0, cr)
 
 
 def semi_infinite_influence(points, a, direction, *, core: float = CORE,
-                            wake_core: float = 0.0) -> np.ndarray:
+                            wake_core: float = 0.0, vortex_core=0.0) -> np.ndarray:
     """Velocity (P, S, 3) of unit-circulation semi-infinite vortices from ``a`` (S, 3) to
     infinity along unit ``direction`` (3,) or (S, 3).
 
     |v| = (1 + cos a1) / (4 pi d), a1 the angle at ``a`` between the direction and the point;
     with a finite ``wake_core`` r_c [m]: (1 + cos a1) d / (4 pi (d^2 + r_c^2)) (a Scully-type
-    core: the field of a vortex whose vorticity is spread over about r_c).
+    core: the field of a vortex whose vorticity is spread over about r_c); with a finite
+    ``vortex_core`` r_c [m] (scalar or (S,)): Leishman's (AVL's), (1 + cos a1) d /
+    (4 pi sqrt(d^4 + r_c^4)).
     """
     p = np.asarray(points, float)[:, None, :]
     a = np.asarray(a, float)[None, :, :]
     d = np.broadcast_to(np.asarray(direction, float), np.shape(a))
+    rc4 = np.broadcast_to(np.asarray(vortex_core, float), a.shape[1:2])[None, :] ** 4
     r = p - a
     cr = np.cross(d, r)
     c2 = np.sum(cr * cr, axis=-1)
     nr = np.linalg.norm(r, axis=-1)
     bad = (c2 <= core * core) | (nr <= core)
     with np.errstate(divide="ignore", invalid="ignore"):
-        k = (1.0 + np.sum(r * d, axis=-1) / nr) / (c2 + wake_core * wake_core)
+        k = (1.0 + np.sum(r * d, axis=-1) / nr) / (np.sqrt(c2 * c2 + rc4)
+                                                   + wake_core * wake_core)
     k = np.where(bad, 0.0, k) * _INV4PI
     return k[..., None] * np.where(bad[..., None], 0.0, cr)
 
 
-def _copies(arrs, mirror_y: bool, ground: bool):
-    """(a, b, a_next, b_next, sign) of the horseshoes and their images: the y-image swaps the
-    left and right edges (same circulation), the ground image reflects z (circulation negated)."""
+def _copies(arrs, mirror_y: bool, ground: bool, direction):
+    """(a, b, a_next, b_next, sign, leg direction) of the horseshoes and their images: the
+    y-image swaps the left and right edges (same circulation), the ground image reflects z
+    (circulation negated); the legs' direction is reflected with them."""
     fy = np.array([1.0, -1.0, 1.0])
     fz = np.array([1.0, 1.0, -1.0])
     a, b, an, bn = arrs
-    out = [(a, b, an, bn, 1.0)]
+    out = [(a, b, an, bn, 1.0, direction)]
     if mirror_y:
-        out.append((b * fy, a * fy, bn * fy, an * fy, 1.0))
+        out.append((b * fy, a * fy, bn * fy, an * fy, 1.0, direction * fy))
     if ground:
-        out += [(p * fz, q * fz, pn * fz, qn * fz, -s) for p, q, pn, qn, s in out]
+        out += [(p * fz, q * fz, pn * fz, qn * fz, -s, e * fz) for p, q, pn, qn, s, e in out]
     return out
 
 
 def horseshoe_influence_reference(points, a, b, a_next, b_next, next_index, *,
                                   mirror_y: bool = False, ground: bool = False,
-                                  core: float = CORE, wake_core: float = 0.0) -> np.ndarray:
+                                  core: float = CORE, wake_core: float = 0.0,
+                                  leg_direction=(1.0, 0.0, 0.0), vortex_core=0.0
+                                  ) -> np.ndarray:
     """Numpy reference of :func:`horseshoe_influence`: (P, S, 3), built leg by leg from
-    :func:`segment_influence` and :func:`semi_infinite_influence` (slow; for tests)."""
-    x = np.array([1.0, 0.0, 0.0])
+    :func:`segment_influence` and :func:`semi_infinite_influence` (slow; for tests). The
+    ``vortex_core`` (scalar or (S,)) acts on every point (the kernel's component rule is
+    tested by selecting between a cored and a plain reference)."""
+    e0 = np.asarray(leg_direction, float)
     nxt = np.asarray(next_index)
+    rc = np.broadcast_to(np.asarray(vortex_core, float), nxt.shape)
     out = 0.0
-    for p, q, pn, qn, s in _copies([np.asarray(v, float) for v in (a, b, a_next, b_next)],
-                                   mirror_y, ground):
-        v = segment_influence(points, p, q, core=core)
+    for p, q, pn, qn, s, e in _copies([np.asarray(v, float) for v in (a, b, a_next, b_next)],
+                                      mirror_y, ground, e0):
+        v = segment_influence(points, p, q, core=core, vortex_core=rc)
         for j in range(p.shape[0]):
             k = j
             while True:  # walk the legs aft to the trailing edge
-                v[:, j] += (segment_influence(points, q[k:k + 1], qn[k:k + 1], core=core)[:, 0]
-                            - segment_influence(points, p[k:k + 1], pn[k:k + 1], core=core)[:, 0])
+                seg = lambda u, w: segment_influence(  # noqa: E731
+                    points, u[k:k + 1], w[k:k + 1], core=core, vortex_core=rc[j],
+                    cored_ends=False)[:, 0]
+                v[:, j] += seg(q, qn) - seg(p, pn)
                 if nxt[k] < 0:
                     leg = lambda n: semi_infinite_influence(  # noqa: E731
-                        points, n[k:k + 1], x, core=core, wake_core=wake_core)[:, 0]
+                        points, n[k:k + 1], e, core=core, wake_core=wake_core,
+                        vortex_core=rc[j])[:, 0]
                     v[:, j] += leg(qn) - leg(pn)
                     break
                 k = nxt[k]
@@ -148,9 +169,25 @@ def _seg(r1x, r1y, r1z, n1, u1x, u1y, u1z, r2x, r2y, r2z, n2, u2x, u2y, u2z, cc,
     return k * cx, k * cy, k * cz
 
 @njit(cache=True, fastmath=False, inline="always")
+def _leg(rx, ry, rz, nr, ir, ex, ez, last, cc, core):
+    """Semi-infinite leg from a node at r (= p - node, |r| = nr, ir = 1 / max(nr, core)) along
+    (ex, 0, ez), without
+    1/(4 pi): the cross product e x r, its square and the factor (1 + cos a1) (zero off the
+    trailing edge, ``last`` = 0, and inside the vanishing core)."""
+    cx = -ez * ry
+    cy = ez * rx - ex * rz
+    cz = ex * ry
+    c2 = cx * cx + cy * cy + cz * cz
+    ok = (c2 > cc) & (nr > core)
+    f = last * (1.0 + (ex * rx + ez * rz) * ir)
+    return cx, cy, cz, c2, f if ok else 0.0
+
+
+@njit(cache=True, fastmath=False, inline="always")
 def _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, rw2, tsurf,
-                   ssurf, out):
-    """Row i of the influence tensor (all panels at point i), written into ``out``."""
+                   ssurf, ex, ez, out):
+    """Row i of the influence tensor (all panels at point i), written into ``out``; legs
+    along (ex, 0, ez) (reflected with the ground images)."""
     n_s = A.shape[1]
     n_copy = (2 if mirror_y else 1) * (2 if ground else 1)
     cc = core * core
@@ -165,6 +202,7 @@ def _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, r
         fy = -1.0 if (mirror_y and c % 2 == 1) else 1.0
         fz = -1.0 if (ground and c >= n_copy // 2) else 1.0
         sign = fy * fz  # each reflection reverses the sense of circulation
+        ezc = fz * ez
         for j in range(n_s):
             # four nodes: a, b, a_next, b_next
             ax, ay, az = px - A[0, j], py - fy * A[1, j], pz - fz * A[2, j]
@@ -185,23 +223,26 @@ def _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, r
                               cx, cy, cz, nc, cx * ic, cy * ic, cz * ic, cc, core)
             u2, v2, w2 = _seg(bx, by, bz, nb, bx * ib, by * ib, bz * ib,
                               dx, dy, dz, nd, dx * id_, dy * id_, dz * id_, cc, core)
-            # semi-infinite legs along +x from the trailing-edge nodes (last panels)
-            sd = dy * dy + dz * dz
-            okd = (sd > cc) & (nd > core)
+            # semi-infinite legs from the trailing-edge nodes (last panels)
             rc2 = rw2 if ssurf[j] != tsurf[i] else 0.0  # the core acts across surfaces only
-            fd = last[j] * (1.0 + dx * id_) / (sd + rc2 if okd else 1.0)
-            fd = fd if okd else 0.0
-            sc = cy * cy + cz * cz
-            okc = (sc > cc) & (nc > core)
-            fc = last[j] * (1.0 + cx * ic) / (sc + rc2 if okc else 1.0)
-            fc = fc if okc else 0.0
+            qx, qy, qz, q2, fd = _leg(dx, dy, dz, nd, id_, ex, ezc, last[j], cc, core)
+            fd = fd / (q2 + rc2 if fd != 0.0 else 1.0)
+            sx, sy, sz, s2, fc = _leg(cx, cy, cz, nc, ic, ex, ezc, last[j], cc, core)
+            fc = fc / (s2 + rc2 if fc != 0.0 else 1.0)
             vx[j] += sign * u0
             vy[j] += sign * v0
             vz[j] += sign * w0
-            lx[j] += sign * (u2 - u1)
-            ly[j] += sign * (v2 - v1 - fd * dz + fc * cz)
-            lz[j] += sign * (w2 - w1 + fd * dy - fc * cy)
-    for j in range(n_s - 1, -1, -1):  # legs: running sums from the trailing edge
+            lx[j] += sign * (u2 - u1 + fd * qx - fc * sx)
+            ly[j] += sign * (v2 - v1 + fd * qy - fc * sy)
+            lz[j] += sign * (w2 - w1 + fd * qz - fc * sz)
+    _finish_row(i, nxt, vx, vy, vz, lx, ly, lz, out)
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _finish_row(i, nxt, vx, vy, vz, lx, ly, lz, out):
+    """Legs: running sums from the trailing edge forward; row i = (bound + legs) / (4 pi)."""
+    n_s = vx.size
+    for j in range(n_s - 1, -1, -1):
         k = nxt[j]
         if k >= 0:
             lx[j] += lx[k]
@@ -211,6 +252,85 @@ def _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, r
         out[i, j, 0] = (vx[j] + lx[j]) * _INV4PI
         out[i, j, 1] = (vy[j] + ly[j]) * _INV4PI
         out[i, j, 2] = (vz[j] + lz[j]) * _INV4PI
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _seg_leishman(r1x, r1y, r1z, n1, u1x, u1y, u1z, r2x, r2y, r2z, n2, u2x, u2y, u2z, rc4,
+                  cc, core):
+    """Unit segment with Leishman's core r_c (``rc4`` = r_c^4), without 1/(4 pi): the plain
+    field times d^2 / sqrt(d^4 + r_c^4) (AVL's VORVELC); ``u`` are r / |r| (cored distances
+    for AVL's bound segment, plain for its legs); zero inside the vanishing core, as
+    :func:`_seg`."""
+    cx = r1y * r2z - r1z * r2y
+    cy = r1z * r2x - r1x * r2z
+    cz = r1x * r2y - r1y * r2x
+    c2 = cx * cx + cy * cy + cz * cz
+    r0x, r0y, r0z = r1x - r2x, r1y - r2y, r1z - r2z
+    l2 = r0x * r0x + r0y * r0y + r0z * r0z
+    ok = (c2 > cc * l2) & (n1 > core) & (n2 > core)
+    den = math.sqrt(c2 * c2 + l2 * l2 * rc4)
+    k = (r0x * (u1x - u2x) + r0y * (u1y - u2y) + r0z * (u1z - u2z)) / (den if ok else 1.0)
+    k = k if ok else 0.0
+    return k * cx, k * cy, k * cz
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _influence_row_cored(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, rc4s,
+                         tsurf, ssurf, ex, ez, out):
+    """As :func:`_influence_row`, with AVL's inter-component vortex core: horseshoe j acting
+    on a point of another group (``ssurf[j] != tsurf[i]``) has Leishman's core r_c^4 =
+    ``rc4s[j]`` on its bound segment and legs, in every image copy; 0 within a group."""
+    n_s = A.shape[1]
+    n_copy = (2 if mirror_y else 1) * (2 if ground else 1)
+    cc = core * core
+    px, py, pz = points[i, 0], points[i, 1], points[i, 2]
+    vx = np.zeros(n_s)
+    vy = np.zeros(n_s)
+    vz = np.zeros(n_s)
+    lx = np.zeros(n_s)
+    ly = np.zeros(n_s)
+    lz = np.zeros(n_s)
+    for c in range(n_copy):
+        fy = -1.0 if (mirror_y and c % 2 == 1) else 1.0
+        fz = -1.0 if (ground and c >= n_copy // 2) else 1.0
+        sign = fy * fz
+        ezc = fz * ez
+        for j in range(n_s):
+            rc4 = rc4s[j] if ssurf[j] != tsurf[i] else 0.0
+            ax, ay, az = px - A[0, j], py - fy * A[1, j], pz - fz * A[2, j]
+            bx, by, bz = px - B[0, j], py - fy * B[1, j], pz - fz * B[2, j]
+            cx, cy, cz = px - AN[0, j], py - fy * AN[1, j], pz - fz * AN[2, j]
+            dx, dy, dz = px - BN[0, j], py - fy * BN[1, j], pz - fz * BN[2, j]
+            a2 = ax * ax + ay * ay + az * az
+            b2 = bx * bx + by * by + bz * bz
+            na = math.sqrt(a2)
+            nb = math.sqrt(b2)
+            nc = math.sqrt(cx * cx + cy * cy + cz * cz)
+            nd = math.sqrt(dx * dx + dy * dy + dz * dz)
+            ia = 1.0 / max(na, core)
+            ib = 1.0 / max(nb, core)
+            ic = 1.0 / max(nc, core)
+            id_ = 1.0 / max(nd, core)
+            ja = 1.0 / max(math.sqrt(math.sqrt(a2 * a2 + rc4)), core)  # cored distances
+            jb = 1.0 / max(math.sqrt(math.sqrt(b2 * b2 + rc4)), core)
+            u0, v0, w0 = _seg_leishman(ax, ay, az, na, ax * ja, ay * ja, az * ja,
+                                       bx, by, bz, nb, bx * jb, by * jb, bz * jb, rc4, cc, core)
+            u1, v1, w1 = _seg_leishman(ax, ay, az, na, ax * ia, ay * ia, az * ia,
+                                       cx, cy, cz, nc, cx * ic, cy * ic, cz * ic, rc4, cc, core)
+            u2, v2, w2 = _seg_leishman(bx, by, bz, nb, bx * ib, by * ib, bz * ib,
+                                       dx, dy, dz, nd, dx * id_, dy * id_, dz * id_, rc4, cc,
+                                       core)
+            qx, qy, qz, q2, fd = _leg(dx, dy, dz, nd, id_, ex, ezc, last[j], cc, core)
+            fd = fd / (math.sqrt(q2 * q2 + rc4) if fd != 0.0 else 1.0)
+            sx, sy, sz, s2, fc = _leg(cx, cy, cz, nc, ic, ex, ezc, last[j], cc, core)
+            fc = fc / (math.sqrt(s2 * s2 + rc4) if fc != 0.0 else 1.0)
+            vx[j] += sign * u0
+            vy[j] += sign * v0
+            vz[j] += sign * w0
+            lx[j] += sign * (u2 - u1 + fd * qx - fc * sx)
+            ly[j] += sign * (v2 - v1 + fd * qy - fc * sy)
+            lz[j] += sign * (w2 - w1 + fd * qz - fc * sz)
+    _finish_row(i, nxt, vx, vy, vz, lx, ly, lz, out)
 
 
 @njit(cache=True, fastmath=False)
@@ -224,12 +344,18 @@ def _prepare(a, b, an, bn, nxt):
 
 
 @njit(cache=True, fastmath=False, parallel=True)
-def _influence_parallel(points, a, b, an, bn, nxt, mirror_y, ground, core, rw2, tsurf, ssurf):
+def _influence_parallel(points, a, b, an, bn, nxt, mirror_y, ground, core, rw2, tsurf, ssurf,
+                        ex, ez, rc4s, cored):
     A, B, AN, BN, last = _prepare(a, b, an, bn, nxt)
     out = np.zeros((points.shape[0], a.shape[0], 3))
-    for i in prange(points.shape[0]):
-        _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, rw2, tsurf,
-                       ssurf, out)
+    if cored:
+        for i in prange(points.shape[0]):
+            _influence_row_cored(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core,
+                                 rc4s, tsurf, ssurf, ex, ez, out)
+    else:
+        for i in prange(points.shape[0]):
+            _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, rw2,
+                           tsurf, ssurf, ex, ez, out)
     return out
 
 
@@ -243,19 +369,27 @@ PARALLEL_MIN_WORK = 4_000_000
 
 def horseshoe_influence(points, a, b, a_next, b_next, next_index, *, mirror_y: bool = False,
                         ground: bool = False, core: float = CORE, wake_core: float = 0.0,
-                        point_surface=None, panel_surface=None) -> np.ndarray:
+                        point_surface=None, panel_surface=None,
+                        leg_direction=(1.0, 0.0, 0.0), vortex_core=None) -> np.ndarray:
     """Velocity (P, S, 3) at ``points`` of unit-circulation horseshoes (see the module
     docstring: legs along the strip edges through ``a_next`` / ``b_next`` to the trailing edge,
-    then along +x to infinity), plus their y-images (``mirror_y``, same circulation) and ground
-    images (``ground``, z reflected, circulation negated). ``next_index`` (S,) must point aft
-    (``next_index[j] > j``, -1 at the trailing edge). ``wake_core`` [m]: finite core radius of
-    the free (semi-infinite) legs only, as in :func:`semi_infinite_influence`; 0: none. With
-    ``point_surface`` (P,) and ``panel_surface`` (S,) surface indices, the core acts only
-    where they differ (a wing's wake on a tail, not on the wing itself)."""
+    then along ``leg_direction`` to infinity), plus their y-images (``mirror_y``, same
+    circulation) and ground images (``ground``, z reflected, circulation negated, legs
+    reflected). ``next_index`` (S,) must point aft (``next_index[j] > j``, -1 at the trailing
+    edge). ``leg_direction``: unit vector in the x-z plane (default +x, parallel to the
+    ground). ``wake_core`` [m]: finite core radius of the free (semi-infinite) legs only, as
+    in :func:`semi_infinite_influence`; 0: none. ``vortex_core`` (S,) [m]: AVL's core instead
+    (Leishman's, on the bound segment and the legs of horseshoe j, see
+    :func:`segment_influence`); None: none. With ``point_surface`` (P,) and ``panel_surface``
+    (S,) group indices (surfaces, or AVL's components), either core acts only where they
+    differ (a wing's wake on a tail, not on the wing itself)."""
     nxt = np.ascontiguousarray(next_index, dtype=np.int64)
     idx = np.arange(nxt.size)
     if np.any((nxt >= 0) & (nxt <= idx)) or np.any(nxt >= nxt.size):
         raise ValueError("next_index must point to a later panel (or be -1)")
+    e = np.asarray(leg_direction, dtype=float)
+    if e.shape != (3,) or e[1] != 0.0 or abs(math.hypot(e[0], e[2]) - 1.0) > 1e-12:
+        raise ValueError(f"leg_direction {e.tolist()} must be a unit vector in the x-z plane")
     f = lambda v: np.ascontiguousarray(v, dtype=np.float64)  # noqa: E731
     p = f(points)
     copies = (2 if mirror_y else 1) * (2 if ground else 1)
@@ -264,8 +398,12 @@ def horseshoe_influence(points, a, b, a_next, b_next, next_index, *, mirror_y: b
     else:
         tsurf = np.ascontiguousarray(point_surface, dtype=np.int64)
         ssurf = np.ascontiguousarray(panel_surface, dtype=np.int64)
+    cored = vortex_core is not None
+    if cored and wake_core:
+        raise ValueError("give wake_core or vortex_core, not both")
+    rc4 = f(np.broadcast_to(np.asarray(vortex_core if cored else 0.0, float), nxt.shape)) ** 4
     args = (p, f(a), f(b), f(a_next), f(b_next), nxt, bool(mirror_y), bool(ground), float(core),
-            float(wake_core) ** 2, tsurf, ssurf)
+            float(wake_core) ** 2, tsurf, ssurf, float(e[0]), float(e[2]), rc4, cored)
     if p.shape[0] * nxt.size * copies >= PARALLEL_MIN_WORK:
         return _influence_parallel(*args)
     threads = numba.get_num_threads()

@@ -42,9 +42,9 @@ from groundeffect.aero3d.kernels import horseshoe_influence
 from groundeffect.aero3d.placement import PlacedLattice, place_lattice
 from groundeffect.errors import InputError, SolverError
 from groundeffect.geometry.lattice import Lattice, build_lattice
-from groundeffect.geometry.planform import AircraftGeometry
+from groundeffect.geometry.planform import TRAILING_LEGS, AircraftGeometry
 
-__all__ = ["VLMSolution", "VLMSystem", "assemble_vlm", "solve_assembled",
+__all__ = ["VLMSolution", "VLMSystem", "assemble_vlm", "vortex_core_radii", "solve_assembled",
            "solve_assembled_cases", "solve_vlm", "onset_velocity", "solve_circulation",
            "kutta_joukowski_forces", "trefftz_drag"]
 
@@ -89,7 +89,9 @@ class VLMSystem:
     ``W_mid`` (N, N, 3): the same at the bound-segment midpoints; ``W_ref`` (n_surf, N, 3) at
     each surface's mean quarter-chord point (for the tail downwash); ``ground``: images
     included; ``checked_deflections`` (C,) [rad]: the deflections the ground check has seen;
-    ``wake_core`` [m]: core radius of the free trailing legs (0: a vanishing core).
+    ``wake_core`` [m]: core radius of the free trailing legs (0: a vanishing core);
+    ``trailing_legs``: ``"freestream"`` or ``"body"`` as solved (see :func:`assemble_vlm`);
+    ``vortex_core`` (N,) [m] or None: AVL's inter-component core radius of each horseshoe.
     """
 
     geometry: AircraftGeometry
@@ -100,6 +102,8 @@ class VLMSystem:
     ground: bool
     checked_deflections: np.ndarray = field(repr=False)
     wake_core: float = 0.0
+    trailing_legs: str = "freestream"
+    vortex_core: np.ndarray | None = field(default=None, repr=False)
 
 
 def onset_velocity(points: np.ndarray, cg: np.ndarray, q_hat: float, c_ref: float) -> np.ndarray:
@@ -164,11 +168,14 @@ def kutta_joukowski_forces(a: np.ndarray, b: np.ndarray, gamma: np.ndarray,
 
 def trefftz_drag(te_a: np.ndarray, te_b: np.ndarray, gamma_strip: np.ndarray, *,
                  mirror_y: bool, ground: bool, core: float, wake_core: float = 0.0,
-                 strip_surface: np.ndarray | None = None) -> float:
+                 strip_surface: np.ndarray | None = None,
+                 vortex_core: np.ndarray | None = None) -> float:
     """Induced drag per unit rho V^2 from the Trefftz plane: strips with trailing-edge nodes
     ``te_a`` (left), ``te_b`` (right) (S, 3) and circulations (S,); images and the wake core
     as in the kernels (2-D vortex velocity Gamma r / (2 pi (r^2 + r_c^2)), between strips of
-    different ``strip_surface`` only when that is given)."""
+    different ``strip_surface`` only when that is given). ``vortex_core`` (S,) [m]: AVL's
+    inter-component core instead, Gamma r / (2 pi sqrt(r^4 + r_c^4)), on the real vortices
+    only (as AVL's atpforc.f), between strips of different ``strip_surface``."""
     fy, fz = np.array([1.0, -1.0, 1.0]), np.array([1.0, 1.0, -1.0])
     pos, strength = [te_b, te_a], [gamma_strip, -gamma_strip]
     if mirror_y:
@@ -181,11 +188,21 @@ def trefftz_drag(te_a: np.ndarray, te_b: np.ndarray, gamma_strip: np.ndarray, *,
     r = m[:, None, :] - yz0[None, :, :]
     r2 = np.sum(r * r, axis=-1)
     rc2 = np.full(r2.shape, wake_core ** 2)
+    other = None
     if strip_surface is not None:
         ss = np.asarray(strip_surface)
-        rc2 = np.where(ss[:, None] != np.tile(ss, len(pos))[None, :], rc2, 0.0)
+        other = ss[:, None] != np.tile(ss, len(pos))[None, :]
+        rc2 = np.where(other, rc2, 0.0)
+    den = r2 + rc2
+    if vortex_core is not None:
+        n_real = 2 * len(gamma_strip)
+        rc4 = np.zeros(r2.shape)
+        rc4[:, :n_real] = np.tile(np.asarray(vortex_core, float), 2)[None, :] ** 4
+        if other is not None:
+            rc4 = np.where(other, rc4, 0.0)
+        den = np.sqrt(r2 * r2 + rc4)
     with np.errstate(divide="ignore", invalid="ignore"):
-        k = np.where(r2 > core * core, g0[None, :] / (2.0 * np.pi * (r2 + rc2)), 0.0)
+        k = np.where(r2 > core * core, g0[None, :] / (2.0 * np.pi * den), 0.0)
     v = -np.sum(k * r[..., 1], axis=1)
     w = np.sum(k * r[..., 0], axis=1)
     s = te_b - te_a
@@ -195,7 +212,7 @@ def trefftz_drag(te_a: np.ndarray, te_b: np.ndarray, gamma_strip: np.ndarray, *,
 def assemble_vlm(geometry: AircraftGeometry, *, alpha: float, H: float | None,
                  control_deflections: Mapping[str, float] | None = None,
                  use_symmetry: bool = True, lattice: Lattice | None = None,
-                 wake_core: float = 0.0) -> VLMSystem:
+                 wake_core: float = 0.0, trailing_legs: str | None = None) -> VLMSystem:
     """Build, place (ground check with the given deflections) and compute influence tensors.
 
     ``lattice``: a lattice already built from this geometry by
@@ -204,10 +221,21 @@ def assemble_vlm(geometry: AircraftGeometry, *, alpha: float, H: float | None,
     ``use_symmetry``. ``wake_core`` [m]: a finite core radius for the free trailing legs
     where they act on another surface (they then induce Gamma d / (2 pi (d^2 + r_c^2)) far
     downstream instead of Gamma / (2 pi d)), for a tail that passes through the wing's
-    discrete wake; a surface's own wake keeps a vanishing core. 0 (default): none."""
+    discrete wake; a surface's own wake keeps a vanishing core. 0 (default): none.
+    ``trailing_legs`` (None: ``geometry.trailing_legs``): ``"freestream"`` legs leave the
+    trailing edge parallel to the freestream and the ground; ``"body"`` along the body x axis
+    (AVL's; their ground images are reflected with them); ``"avl"``: body in free air,
+    freestream in ground effect. ``geometry.component_core`` (AVL's core between components,
+    on every segment of a horseshoe, in the AIC and at the force points alike) excludes
+    ``wake_core``."""
     if not np.isfinite(wake_core) or wake_core < 0.0:
         raise InputError(f"wake_core = {wake_core} m must be finite and >= 0; give a core "
                          "radius of the trailing legs, e.g. a fraction of a strip width")
+    legs = geometry.trailing_legs if trailing_legs is None else trailing_legs
+    if legs not in TRAILING_LEGS:
+        raise InputError(f"trailing_legs {legs!r} unknown; use {' or '.join(TRAILING_LEGS)}")
+    if legs == "avl":
+        legs = "body" if H is None else "freestream"
     if lattice is None:
         lattice = build_lattice(geometry, use_symmetry=use_symmetry)
     defl = lattice.deflection_vector(control_deflections)
@@ -216,15 +244,48 @@ def assemble_vlm(geometry: AircraftGeometry, *, alpha: float, H: float | None,
     n = lattice.n_panels
     mid = lattice.force_points(placed.a, placed.b)
     refs = placed.to_ground(lattice.surface_reference)
-    si = lattice.surface_index
+    comp = geometry.component_indices()
+    si = comp[lattice.surface_index]  # the cores act between components (TOML: surfaces)
+    rc = vortex_core_radii(geometry, lattice)
+    if rc is not None and wake_core > 0.0:
+        raise InputError(f"wake_core = {wake_core} m and the geometry's component_core "
+                         f"{geometry.component_core} are two models of one core; give "
+                         "wake_core = 0 or a geometry with component_core None")
+    leg = placed.rotation[:, 0] if legs == "body" else np.array([1.0, 0.0, 0.0])
     W = horseshoe_influence(np.concatenate([placed.collocation, mid, refs]), placed.a, placed.b,
                             placed.a_next, placed.b_next, lattice.next_index,
                             mirror_y=lattice.symmetric, ground=ground, core=_core(geometry),
                             wake_core=wake_core, panel_surface=si,
-                            point_surface=np.concatenate([si, si, np.arange(len(refs))]))
+                            point_surface=np.concatenate([si, si, comp]),
+                            leg_direction=leg, vortex_core=rc)
     return VLMSystem(geometry=geometry, placed=placed, W_col=W[:n], W_mid=W[n:2 * n],
                      W_ref=W[2 * n:], ground=ground, checked_deflections=defl,
-                     wake_core=float(wake_core))
+                     wake_core=float(wake_core), trailing_legs=legs, vortex_core=rc)
+
+
+def vortex_core_radii(geometry: AircraftGeometry, lattice: Lattice) -> np.ndarray | None:
+    """AVL's inter-component core radius [m] of each horseshoe (N,): max(VRCOREC c, VRCOREW
+    w), c the strip's chord at its control-point station and w the bound segment's length in
+    the y-z plane (body axes), from ``geometry.component_core``; None when that is None or all
+    surfaces are in one component (no core acts)."""
+    if geometry.component_core is None or np.unique(geometry.component_indices()).size < 2:
+        return None
+    vrc, vrw = geometry.component_core
+    w = np.hypot(lattice.b[:, 1] - lattice.a[:, 1], lattice.b[:, 2] - lattice.a[:, 2])
+    chord = np.zeros(lattice.n_panels)
+    if vrc > 0.0:
+        front = np.full(lattice.strip_y.size, -1)
+        aft = np.full(lattice.strip_y.size, -1)
+        for k in range(lattice.n_panels - 1, -1, -1):  # first and last panel of each strip
+            front[lattice.strip_index[k]] = k
+        for k in range(lattice.n_panels):
+            aft[lattice.strip_index[k]] = k
+        c = lattice.corners
+        left = np.linalg.norm(c[aft, 3] - c[front, 0], axis=1)
+        right = np.linalg.norm(c[aft, 2] - c[front, 1], axis=1)
+        f = 0.5 if lattice.bound_fraction is None else lattice.bound_fraction[front]
+        chord = (left + f * (right - left))[lattice.strip_index]
+    return np.maximum(vrc * chord, vrw * w)
 
 
 def _core(geometry: AircraftGeometry) -> float:
@@ -264,17 +325,18 @@ def solve_assembled(system: VLMSystem, *, q_hat: float = 0.0,
 
 def solve_vlm(geometry: AircraftGeometry, *, alpha: float, H: float | None,
               q_hat: float = 0.0, control_deflections: Mapping[str, float] | None = None,
-              use_symmetry: bool = True, wake_core: float = 0.0) -> VLMSolution:
+              use_symmetry: bool = True, wake_core: float = 0.0,
+              trailing_legs: str | None = None) -> VLMSolution:
     """Solve the vortex lattice of ``geometry`` at ``alpha`` [rad] (geometry rotated nose-up
     about the c.g.), ``H`` [m] of the height reference above the ground (None: free air),
     pitch rate ``q_hat`` = q c_ref / V and control deflections [rad] by name (trailing edge
     down positive; they override the geometry's). ``use_symmetry`` halves the system when every
-    surface is symmetric (False: solve both halves, for checks); ``wake_core`` [m]: see
-    :func:`assemble_vlm`."""
+    surface is symmetric (False: solve both halves, for checks); ``wake_core`` [m] and
+    ``trailing_legs``: see :func:`assemble_vlm`."""
     _check_q(q_hat)
     system = assemble_vlm(geometry, alpha=alpha, H=H,
                           control_deflections=control_deflections, use_symmetry=use_symmetry,
-                          wake_core=wake_core)
+                          wake_core=wake_core, trailing_legs=trailing_legs)
     return solve_assembled(system, q_hat=q_hat, control_deflections=control_deflections)
 
 
@@ -287,11 +349,14 @@ def _post(system: VLMSystem, gamma: np.ndarray, q_hat: float,
     F = kutta_joukowski_forces(placed.a, placed.b, gamma, v_mid)
     M = np.cross(mid - placed.cg, F)[:, 1]
     te = lat.next_index < 0  # one trailing-edge panel per strip
+    comp = g.component_indices()
     g_strip = np.bincount(lat.strip_index, weights=gamma, minlength=lat.strip_y.size)
     D_tre = trefftz_drag(placed.a_next[te], placed.b_next[te], g_strip[lat.strip_index[te]],
                          mirror_y=lat.symmetric, ground=system.ground, core=_core(g),
                          wake_core=system.wake_core,
-                         strip_surface=lat.strip_surface[lat.strip_index[te]])
+                         strip_surface=comp[lat.strip_surface[lat.strip_index[te]]],
+                         vortex_core=None if system.vortex_core is None
+                         else system.vortex_core[te])
     k = 2.0 if lat.symmetric else 1.0  # the implied left halves
     qS = 0.5 * g.S_ref
     CL_s, Cm_s, span_y, span_ccl = {}, {}, {}, {}

@@ -18,14 +18,19 @@ as metres):
   set per name at solve time; the panels turn by gain x deflection, as in AVL). A control
   with SgnDup < 0 on a duplicated surface (an aileron: opposite deflections on the two sides)
   has no lift or pitching moment in symmetric flight and is left out; such controls are
-  listed in ``Aircraft.raw["avl"]["ignored_controls"]`` as ``surface.control``. ``COMPONENT``/``INDEX``, ``NOWAKE``, ``NOALBE``, ``NOLOAD``,
-  ``CLAF``, ``CDCL``, ``DESIGN`` and ``BODY`` blocks are read and ignored (the vortex lattice
-  here has no bodies and no profile-drag polar).
+  listed in ``Aircraft.raw["avl"]["ignored_controls"]`` as ``surface.control``.
+  ``COMPONENT``/``INDEX`` (default: the surface's number in the file, AVL's rule) is the
+  surface's ``component``; ``CORE VRCOREC VRCOREW SRCORE`` (anywhere; the last one holds)
+  sets the geometry's ``component_core`` (default AVL's 0, 2). ``NOWAKE``, ``NOALBE``,
+  ``NOLOAD``, ``CLAF``, ``CDCL``, ``DESIGN`` and ``BODY`` blocks are read and ignored (the
+  vortex lattice here has no bodies and no profile-drag polar).
 - Spacing and counts as AVL defines them (:mod:`groundeffect.geometry.spacing`): Cspace and
   Sspace kept with sign and fractional blends; ``Nspan Sspace`` of the surface, else each
   SECTION's for its interval (``LiftingSurface.span_intervals``). The lattice takes AVL's rules
-  for ``.avl`` input: Ainc tilts the normals (``incidence_rule="normals"``) and control
-  panels keep their spacing across the hinge (``split_at_hinge=False``).
+  for ``.avl`` input: Ainc tilts the normals (``incidence_rule="normals"``), control
+  panels keep their spacing across the hinge (``split_at_hinge=False``), the trailing legs
+  follow AVL's convention (``trailing_legs="avl"``: along the body x axis in free air) and a
+  horseshoe acting on another component has AVL's core (``component_core``).
 - Vertical surfaces (sections at one y, spread in z: fins, endplates) are kept and solved
   with their ground images. A surface in the plane y = 0 (a centreline fin) is its own mirror
   image and is not duplicated (``Aircraft.raw["avl"]["centreline_surfaces"]``); in symmetric
@@ -54,8 +59,8 @@ from groundeffect.aircraft import Aircraft, AircraftParameters
 from groundeffect.config.geometry import camber_from_airfoil, check_surfaces_apart
 from groundeffect.errors import ConfigError, GeometryError, InputError
 from groundeffect.files import is_regular_file, read_text_file, show_path
-from groundeffect.geometry.planform import (AircraftGeometry, CamberLine, ControlSurface,
-                                            LiftingSurface, WingSection)
+from groundeffect.geometry.planform import (AVL_COMPONENT_CORE, AircraftGeometry, CamberLine,
+                                            ControlSurface, LiftingSurface, WingSection)
 from groundeffect.limits import (ANGLE_DEG, AREA, CONTROL_GAIN, LENGTH, N_CHORD, N_SPAN,
                                  POSITIVE_LENGTH, Bound)
 from groundeffect.inputs import excerpt, is_number, parse_number
@@ -64,7 +69,8 @@ from groundeffect.inputs import excerpt, is_number, parse_number
 _SCALE = Bound(-1e4, 1e4, why="a SCALE factor must be within +-1e4")
 
 _KEYWORDS = ("SURF", "SECT", "NACA", "AFIL", "AIRF", "CONT", "YDUP", "SCAL", "TRAN", "ANGL",
-             "COMP", "INDE", "NOWA", "NOAL", "NOLO", "CLAF", "CDCL", "DESI", "BODY", "BFIL")
+             "COMP", "INDE", "NOWA", "NOAL", "NOLO", "CLAF", "CDCL", "DESI", "BODY", "BFIL",
+             "CORE")
 
 
 def _spacing(path: Path, name: str, label: str, value: float) -> float:
@@ -207,7 +213,11 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
             surf["translate"] = tuple(lines.numbers("TRANSLATE dX dY dZ", 3, 3, (LENGTH,) * 3))
         elif kw == "ANGL":
             surf["angle"] = lines.numbers("ANGLE dAinc", 1, 1, (ANGLE_DEG,))[0]
-        elif kw in ("COMP", "INDE", "CLAF", "DESI"):
+        elif kw in ("COMP", "INDE"):
+            surf["component"] = _component(lines)
+        elif kw == "CORE":
+            surf["core"] = _core_line(lines)
+        elif kw in ("CLAF", "DESI"):
             lines.next(f"the value of {kw}")
         elif kw == "CDCL":
             lines.numbers("CDCL CL1 CD1 CL2 CD2 CL3 CD3", 6)
@@ -275,6 +285,25 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
                 sgn = lines.number(ln, "CONTROL SgnDup", parts[6]) if len(parts) >= 7 else 1.0
                 section["controls"].append((cname, gain, xh, sgn))
     return surf
+
+
+def _component(lines: _Lines) -> int:
+    """COMPONENT/INDEX: the surface's component index (a whole number)."""
+    v = lines.numbers("COMPONENT Lcomp", 1, 1)[0]
+    if v != int(v):
+        raise ConfigError(f"{show_path(lines.path)}: line {lines.items[lines.k - 1][0]}: "
+                          f"COMPONENT {v:g} must be a whole number")
+    return int(v)
+
+
+def _core_line(lines: _Lines) -> tuple[int, tuple[float, float]]:
+    """CORE: (line number, (VRCOREC, VRCOREW)); SRCORE (bodies) is read and not used."""
+    lineno = lines.peek()[0]
+    vrc, vrw, _ = lines.numbers("CORE VRCOREC VRCOREW SRCORE", 3, 3)
+    if vrc < 0 or vrw < 0:
+        raise ConfigError(f"{show_path(lines.path)}: line {lineno}: CORE VRCOREC = {vrc:g}, "
+                          f"VRCOREW = {vrw:g} must be >= 0")
+    return lineno, (float(vrc), float(vrw))
 
 
 def _camber(path, lineno, spec: str, base_dir) -> CamberLine:
@@ -432,11 +461,13 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
     cdp = 0.0
     if not lines.done() and is_number(lines.peek()[1].split()[0]):
         cdp = lines.numbers("header CDp", 1, 1)[0]
-    raw_surfaces = []
+    raw_surfaces, cores = [], []
     while not lines.done():
         lineno, line = lines.next("SURFACE or BODY")
         kw = _keyword(line)
-        if kw == "SURF":
+        if kw == "CORE":
+            cores.append(_core_line(lines))
+        elif kw == "SURF":
             raw_surfaces.append(_parse_surface(lines, p.parent, bool(int(iysym) == 1)))
         elif kw == "BODY":
             while not lines.done() and _keyword(lines.peek()[1]) not in ("SURF", "BODY"):
@@ -445,8 +476,12 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
             raise ConfigError(f"{show_path(p)}: line {lineno}: expected SURFACE or BODY, got "
                               f"{excerpt(line)}")
     surfaces, ignored, ignored_controls = [], [], []
-    for s in raw_surfaces:
-        surfaces.append(_build_surface(p, s, int(iysym) == 1))
+    for k, s in enumerate(raw_surfaces, start=1):
+        # AVL's component: COMPONENT/INDEX, else the surface's number in the file
+        surfaces.append(dataclasses.replace(_build_surface(p, s, int(iysym) == 1),
+                                            component=s.get("component", k)))
+        if "core" in s:
+            cores.append(s["core"])
         ignored_controls += [f"{s['name']}.{c}" for c in s.get("ignored_controls", [])]
     if not surfaces or max(srf.area() for srf in surfaces) <= 0.0:
         raise ConfigError(f"{p}: no horizontal lifting surface found; the file needs a wing")
@@ -454,7 +489,9 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
     try:
         check_surfaces_apart(surfaces)
         geometry = AircraftGeometry(surfaces=tuple(surfaces), S_ref=sref, c_ref=cref, b_ref=bref,
-                                    x_cg=xref, z_cg=zref)
+                                    x_cg=xref, z_cg=zref, trailing_legs="avl",
+                                    component_core=max(cores)[1] if cores
+                                    else AVL_COMPONENT_CORE)
     except GeometryError as exc:
         raise ConfigError(f"{p}: {exc}") from None
     ground = None

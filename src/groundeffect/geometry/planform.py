@@ -47,6 +47,20 @@ INCIDENCE_RULES = ("rotate", "normals")
 #: panel). ``"avl"`` converges faster in span and is the default.
 MESH_RULES = ("avl", "midpoint")
 
+#: Where the free trailing legs run from the trailing edge (docs/vlm_solver.md):
+#: ``"freestream"`` parallel to the freestream and the ground (ours, the TOML default);
+#: ``"body"`` along the body x axis, as AVL's (the freestream then meets them at alpha);
+#: ``"avl"`` (the ``.avl`` default): ``"body"`` in free air, where AVL's model is a flow, and
+#: ``"freestream"`` in ground effect, where legs along the body axis would run into the ground
+#: (AVL's iZsym images are reflected about a plane tilted with the aircraft, not the ground).
+#: At alpha = 0 the three are the same lattice.
+TRAILING_LEGS = ("freestream", "body", "avl")
+
+#: AVL's default inter-component vortex core (VRCOREC, VRCOREW): the core radius of a
+#: horseshoe acting on another component is max(VRCOREC x its strip chord, VRCOREW x its
+#: strip width in the y-z plane) (AVL 3.40's avl.f defaults; a deck's CORE line overrides).
+AVL_COMPONENT_CORE = (0.0, 2.0)
+
 
 def spacing_parameter(spacing, *, span_of_symmetric: bool = False) -> float:
     """AVL's spacing parameter of a spacing name or number. ``"cosine"`` along the span of a
@@ -182,7 +196,9 @@ class LiftingSurface:
     then be their sum). ``incidence_rule``: :data:`INCIDENCE_RULES`. ``split_at_hinge``: a
     control's hinge is a chordwise panel edge (True, our rule) or, as in AVL, the panels keep
     their spacing and the panel across the hinge turns by the fraction of it behind the hinge.
-    ``mesh_rule``: :data:`MESH_RULES`."""
+    ``mesh_rule``: :data:`MESH_RULES`. ``component``: AVL's COMPONENT index (surfaces of one
+    component see each other's vortices without the inter-component core of
+    :attr:`AircraftGeometry.component_core`); None: a component of its own."""
 
     name: str
     sections: tuple[WingSection, ...]
@@ -197,8 +213,13 @@ class LiftingSurface:
     incidence_rule: str = "rotate"
     split_at_hinge: bool = True
     mesh_rule: str = "avl"
+    component: int | None = None
 
     def __post_init__(self) -> None:
+        if self.component is not None and (isinstance(self.component, bool) or
+                                           int(self.component) != self.component):
+            raise GeometryError(f"surface {self.name!r}: component {self.component!r} must be "
+                                "a whole number (AVL's COMPONENT index) or None")
         if len(self.sections) < 2:
             raise GeometryError(f"surface {self.name!r} needs at least 2 sections, got "
                                 f"{len(self.sections)}")
@@ -311,6 +332,10 @@ class AircraftGeometry:
     reference area, chord and span of the coefficients. ``x_cg``, ``z_cg`` [m]: the c.g. (moment
     reference and pivot of alpha) in body axes. ``height_reference``: the (x, z) body-axes point
     whose height above ground is H (default: the wing's mean quarter-chord point).
+
+    Vortex-lattice model options (docs/vlm_solver.md): ``trailing_legs``
+    (:data:`TRAILING_LEGS`); ``component_core`` (VRCOREC, VRCOREW) [-]: AVL's core between
+    components (:data:`AVL_COMPONENT_CORE` for ``.avl`` decks), None: no core (ours).
     """
 
     surfaces: tuple[LiftingSurface, ...]
@@ -320,10 +345,21 @@ class AircraftGeometry:
     x_cg: float
     z_cg: float = 0.0
     height_reference: tuple[float, float] | None = None
+    trailing_legs: str = "freestream"
+    component_core: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
         if not self.surfaces:
             raise GeometryError("a configuration needs at least one lifting surface (the wing)")
+        if self.trailing_legs not in TRAILING_LEGS:
+            raise GeometryError(f"trailing_legs {self.trailing_legs!r} unknown; use "
+                                f"{' or '.join(TRAILING_LEGS)}")
+        if self.component_core is not None:
+            cc = tuple(float(v) for v in self.component_core)
+            if len(cc) != 2 or not all(np.isfinite(v) and v >= 0.0 for v in cc):
+                raise GeometryError(f"component_core {self.component_core!r} must be two "
+                                    "finite numbers >= 0 (AVL's VRCOREC, VRCOREW)")
+            object.__setattr__(self, "component_core", cc)
         for n in ("S_ref", "c_ref", "b_ref"):
             v = getattr(self, n)
             require_finite(n, v)
@@ -338,6 +374,14 @@ class AircraftGeometry:
     @property
     def wing(self) -> LiftingSurface:
         return self.surfaces[0]
+
+    def component_indices(self) -> np.ndarray:
+        """(n_surf,) int: each surface's component, numbered 0, 1, ... in order of first
+        appearance; surfaces with ``component`` None each get one of their own."""
+        labels = [("c", int(s.component)) if s.component is not None else ("s", k)
+                  for k, s in enumerate(self.surfaces)]
+        index: dict = {}
+        return np.array([index.setdefault(lab, len(index)) for lab in labels], dtype=np.int64)
 
     @property
     def tails(self) -> tuple[LiftingSurface, ...]:
