@@ -174,8 +174,10 @@ def trefftz_drag(te_a: np.ndarray, te_b: np.ndarray, gamma_strip: np.ndarray, *,
     ``te_a`` (left), ``te_b`` (right) (S, 3) and circulations (S,); images and the wake core
     as in the kernels (2-D vortex velocity Gamma r / (2 pi (r^2 + r_c^2)), between strips of
     different ``strip_surface`` only when that is given). ``vortex_core`` (S,) [m]: AVL's
-    inter-component core instead, Gamma r / (2 pi sqrt(r^4 + r_c^4)), on the real vortices
-    only (as AVL's atpforc.f), between strips of different ``strip_surface``."""
+    inter-component core instead, Gamma r / (2 pi sqrt(r^4 + r_c^4)), between strips of
+    different ``strip_surface``, on the vortices and their y-images but not the ground images
+    (as AVL's atpforc.f with YDUPLICATE surfaces and iZsym = 1; the y-images are the other
+    half's real vortices, so a halved system gives the full one's drag)."""
     fy, fz = np.array([1.0, -1.0, 1.0]), np.array([1.0, 1.0, -1.0])
     pos, strength = [te_b, te_a], [gamma_strip, -gamma_strip]
     if mirror_y:
@@ -195,9 +197,10 @@ def trefftz_drag(te_a: np.ndarray, te_b: np.ndarray, gamma_strip: np.ndarray, *,
         rc2 = np.where(other, rc2, 0.0)
     den = r2 + rc2
     if vortex_core is not None:
-        n_real = 2 * len(gamma_strip)
+        n_real = (4 if mirror_y else 2) * len(gamma_strip)
         rc4 = np.zeros(r2.shape)
-        rc4[:, :n_real] = np.tile(np.asarray(vortex_core, float), 2)[None, :] ** 4
+        rc4[:, :n_real] = np.tile(np.asarray(vortex_core, float), n_real // len(gamma_strip)
+                                  )[None, :] ** 4
         if other is not None:
             rc4 = np.where(other, rc4, 0.0)
         den = np.sqrt(r2 * r2 + rc4)
