@@ -1,6 +1,7 @@
 """AVL geometry files: the examples against hand-computed geometry, and clear refusals."""
 
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -205,3 +206,43 @@ def test_iysym_mirrors_and_body_is_skipped(tmp_path):
     assert info["iYsym"] == 1
     g2, _ = parse_avl(_avl(tmp_path, WING.replace("YDUPLICATE\n0.0\n", "")))
     assert not g2.wing.symmetric and g2.wing.area() == pytest.approx(5.0)
+
+
+TAIL = """SURFACE
+T
+3 1.0 4 1.0
+YDUPLICATE
+0.0
+TRANSLATE
+4.0 0.0 0.5
+SECTION
+0 0 0 0.5 0
+SECTION
+0 1.5 0 0.5 0
+"""
+
+
+def test_components_and_core_are_read(tmp_path):
+    """AVL's rules: each SURFACE is its own component (its number in the file) unless
+    COMPONENT/INDEX says otherwise; CORE (anywhere, the last one holds) sets VRCOREC, VRCOREW;
+    an .avl geometry takes AVL's trailing legs and core."""
+    g, _ = parse_avl(_avl(tmp_path, WING + TAIL))
+    assert [s.component for s in g.surfaces] == [1, 2]
+    assert g.trailing_legs == "avl" and g.component_core == (0.0, 2.0)
+    assert g.component_indices().tolist() == [0, 1]
+    g, _ = parse_avl(_avl(tmp_path, WING.replace("YDUPLICATE", "INDEX\n7\nYDUPLICATE")
+                          + TAIL.replace("YDUPLICATE", "COMPONENT\n7\nYDUPLICATE")))
+    assert [s.component for s in g.surfaces] == [7, 7] and g.component_indices().tolist() == [0, 0]
+    g, _ = parse_avl(_avl(tmp_path, "CORE\n0.1 1.0 1.0\n" + WING
+                          + TAIL.replace("YDUPLICATE", "CORE\n0.0 3.0 1.0\nYDUPLICATE")))
+    assert g.component_core == (0.0, 3.0)
+
+
+@pytest.mark.parametrize("body, needle", [
+    (WING.replace("YDUPLICATE", "COMPONENT\n1.5\nYDUPLICATE"), "COMPONENT 1.5 must be a whole"),
+    ("CORE\n0.0 -2.0 1.0\n" + WING, "VRCOREW = -2 must be >= 0"),
+    ("CORE\n0.0 2.0\n" + WING, "CORE VRCOREC VRCOREW SRCORE (3 numbers)"),
+])
+def test_bad_components_and_cores_refused(tmp_path, body, needle):
+    with pytest.raises(ConfigError, match=re.escape(needle)):
+        parse_avl(_avl(tmp_path, body))
