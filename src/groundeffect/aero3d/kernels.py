@@ -16,9 +16,12 @@ per-coordinate arrays and has no branches, so it vectorises (SIMD where the CPU 
 running sums along each strip are a second, scalar pass.
 
 Singular core: a point on a segment or on a leg's line (perpendicular distance, or distance
-to an end point, below ``core`` [m], default :data:`CORE`) gets zero, not NaN. Horseshoe
-legs run from the bound end points to x = +infinity along +x (the ground frame:
-parallel to the ground, downstream). The numpy functions are the reference; the numba kernel
+to an end point, below ``core`` [m], default :data:`CORE`) gets zero, not NaN. The free legs
+run from the trailing-edge nodes to infinity along ``leg_direction`` (default +x in the ground
+frame: parallel to the ground, downstream; AVL's body x axis when the solver asks for it),
+reflected with the ground images. AVL's inter-component vortex core (Leishman's, ``vortex_core``
+per horseshoe, between groups only) runs in a second row function, so the plain kernel's
+arithmetic is unchanged by it. The numpy functions are the reference; the numba kernel
 :func:`horseshoe_influence` is the fast path of the solver (tested against them).
 """
 
@@ -37,11 +40,12 @@ __all__ = ["CORE", "segment_influence", "semi_infinite_influence", "horseshoe_in
 #: configuration (1e-9 of its span).
 CORE = 1e-9
 
-#: Floating-point operations per (point, panel, copy), a square root or division counted as
-#: one: four nodes (13 each: offset, distance, inverse), three segments (41 each: unit
-#: vectors, cross product, |r0|^2, cosine difference, one division, scaling), two masked
-#: semi-infinite legs (12 each) and the accumulation (18). Used by the benchmark's flop count.
-FLOPS_PER_PAIR_COPY = 217
+#: Floating-point operations per (point, panel, copy) of the plain kernel, a square root or
+#: division counted as one: four nodes (13 each: offset, distance, inverse), three segments
+#: (41 each: unit vectors, cross product, |r0|^2, cosine difference, one division, scaling),
+#: two masked semi-infinite legs along (ex, 0, ez) (18 each: cross product, its square, the
+#: cosine, one division) and the accumulation (22). Used by the benchmark's flop count.
+FLOPS_PER_PAIR_COPY = 233
 
 _INV4PI = 1.0 / (4.0 * math.pi)
 
