@@ -149,15 +149,20 @@ def test_body_legs_keep_the_ground_condition():
     assert np.max(np.abs(w)) < 1e-13
 
 
-def test_avl_rule_is_body_in_free_air_and_freestream_in_ground_effect():
-    g = dataclasses.replace(rectangular(n_span=8), trailing_legs="avl")
-    assert assemble_vlm(g, alpha=0.05, H=None).trailing_legs == "body"
-    assert assemble_vlm(g, alpha=0.05, H=0.5).trailing_legs == "freestream"
-    plain = rectangular(n_span=8)
-    assert assemble_vlm(plain, alpha=0.05, H=None).trailing_legs == "freestream"
-    a = solve_vlm(g, alpha=0.05, H=0.5)
-    b = solve_vlm(plain, alpha=0.05, H=0.5)
-    assert a.CL == b.CL and a.Cm == b.Cm
+@pytest.mark.parametrize("legs", ["freestream", "body"])
+def test_each_convention_tends_to_its_free_air_solution_far_from_the_ground(legs):
+    """The geometry's convention is the solver's default, and with either one the ground
+    solution tends to the free-air solution of the same convention as H -> infinity (so an
+    .avl deck's height table ends on its AVL free-air solution)."""
+    g = dataclasses.replace(rectangular(n_span=8, tail=True), trailing_legs=legs)
+    assert assemble_vlm(g, alpha=0.07, H=None).trailing_legs == legs
+    free = solve_vlm(g, alpha=0.07, H=None)
+    far = solve_vlm(g, alpha=0.07, H=1e5)
+    assert far.CL == pytest.approx(free.CL, rel=1e-7)
+    assert far.Cm == pytest.approx(free.Cm, rel=1e-7)
+    other = solve_vlm(g, alpha=0.07, H=None,
+                      trailing_legs="body" if legs == "freestream" else "freestream")
+    assert abs(other.Cm / free.Cm - 1.0) > 1e-5  # the conventions differ at alpha != 0
 
 
 # --- the inter-component core --------------------------------------------------------------

@@ -48,13 +48,11 @@ INCIDENCE_RULES = ("rotate", "normals")
 MESH_RULES = ("avl", "midpoint")
 
 #: Where the free trailing legs run from the trailing edge (docs/vlm_solver.md):
-#: ``"freestream"`` parallel to the freestream and the ground (ours, the TOML default);
-#: ``"body"`` along the body x axis, as AVL's (the freestream then meets them at alpha);
-#: ``"avl"`` (the ``.avl`` default): ``"body"`` in free air, where AVL's model is a flow, and
-#: ``"freestream"`` in ground effect, where legs along the body axis would run into the ground
-#: (AVL's iZsym images are reflected about a plane tilted with the aircraft, not the ground).
-#: At alpha = 0 the three are the same lattice.
-TRAILING_LEGS = ("freestream", "body", "avl")
+#: ``"freestream"`` parallel to the freestream and the ground (ours, the TOML default: a
+#: force-free wake, and in ground effect a wake that stays above the ground); ``"body"`` along
+#: the body x axis, AVL's convention (the ``.avl`` default; the freestream meets the legs at
+#: alpha, and near the ground they descend towards it). At alpha = 0 the two are one lattice.
+TRAILING_LEGS = ("freestream", "body")
 
 #: AVL's default inter-component vortex core (VRCOREC, VRCOREW): the core radius of a
 #: horseshoe acting on another component is max(VRCOREC x its strip chord, VRCOREW x its
