@@ -12,8 +12,8 @@ C_L and C_m agree to 5.8e-9 on every deck, the whole difference being AVL's 1/(4
 
 Where the models still differ (not compared here):
 - ground effect at alpha != 0: AVL tilts the freestream and keeps the images reflected about
-  a body-axes plane (the ground condition fails at O(alpha)); here the geometry rotates, the
-  ground condition holds and the legs leave the trailing edge parallel to the ground;
+  a body-axes plane (the ground condition on the horizontal ground fails at O(alpha)); here
+  the geometry rotates above a horizontal ground and the ground condition holds;
 - AFILE camber: AVL splines the airfoil's mean line its own way (the ``afile`` work); the
   glider is compared with flat sections (its dihedral, Ainc, SCALE/TRANSLATE, fin and T-tail,
   components as written, kept).
