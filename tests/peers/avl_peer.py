@@ -8,7 +8,9 @@ starts (the dynamic loader reads it once), and (2) the temporary folder itself m
 temporary folder makes optvl fail with "tmp directory collision"). Hence a child process with
 that environment, run in the deck's own folder (AVL opens AFILEs relative to it).
 
-``run_avl(cases)`` returns AVL's total forces for each ``(deck, alpha_deg)``; ``avl_skip_reason()``
+``run_avl(cases)`` returns AVL's total forces for each ``(deck, alpha_deg)`` (``CL``, ``Cm``;
+``CDi`` AVL's near-field induced drag, from the forces on the bound vortices; ``CDff`` its
+Trefftz-plane drag); ``avl_skip_reason()``
 says why the peer cannot run here (None when it can).
 """
 
@@ -35,7 +37,7 @@ for deck, alpha in json.loads(sys.argv[1]):
     s.set_variable("alpha", float(alpha))
     s.execute_run()
     f = s.get_total_forces()
-    out.append({k: float(f[k]) for k in ("CL", "Cm", "CDi")})
+    out.append({k: float(f[k]) for k in ("CL", "Cm", "CDi", "CDff")})
     del s
 sys.stdout.flush()
 print("%s" + json.dumps(out), flush=True)
@@ -59,7 +61,8 @@ def _env() -> dict:
 
 
 def run_avl(cases: list[tuple[Path, float]]) -> list[dict]:
-    """AVL's ``CL``, ``Cm``, ``CDi`` for each (deck path, alpha [deg]), one child process."""
+    """AVL's ``CL``, ``Cm``, ``CDi``, ``CDff`` for each (deck path, alpha [deg]), one child
+    process."""
     payload = json.dumps([(str(Path(d).resolve()), float(a)) for d, a in cases])
     cwd = Path(__file__).resolve().parent  # never the temporary folder itself
     proc = subprocess.run([sys.executable, "-c", _CHILD, payload], env=_env(), cwd=cwd,

@@ -8,7 +8,8 @@ at the force points). The decks (tests/peers/avl_cases.py) are compared as writt
 SURFACE its own component unless the deck says otherwise: free air at alpha = 2 deg, ground
 effect (iZsym = 1) at alpha = 0. Measured (``PYTHONPATH=src python tools/avl_parity.py``):
 C_L and C_m agree to 5.8e-9 on every deck, the whole difference being AVL's 1/(4 pi) =
-0.079577472 (5.7e-9 above the exact value). The test asserts the issue's 0.05 %.
+0.079577472 (5.7e-9 above the exact value). The near-field (Kutta-Joukowski) drag equals
+AVL's CDi to the same 5.7e-9. The tests assert the issue's 0.05 %.
 
 Where the models still differ (not compared here):
 - ground effect at alpha != 0: AVL tilts the freestream and keeps the images reflected about
@@ -73,6 +74,17 @@ def test_lattice_reproduces_avl_on_the_same_deck(compared, name):
     ours, ref, _ = compared[name]
     assert ours.CL == pytest.approx(ref["CL"], rel=REL), (name, ours.CL, ref["CL"])
     assert ours.Cm == pytest.approx(ref["Cm"], rel=REL), (name, ours.Cm, ref["Cm"])
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_near_field_drag_is_avls(compared, name):
+    """The forces on the bound vortices are AVL's in every component: the near-field
+    (Kutta-Joukowski) drag is AVL's CDi (its near-field induced drag) to the same 0.05 %
+    (measured 5.7e-9). The Trefftz-plane drag is not compared: AVL takes each strip's
+    normal velocity at its control-point station, we at its trailing-edge midpoint
+    (docs/vlm_solver.md)."""
+    ours, ref, _ = compared[name]
+    assert ours.CD_near_field == pytest.approx(ref["CDi"], rel=REL)
 
 
 def test_ground_decks_are_solved_in_ground_effect(compared):
