@@ -15,19 +15,9 @@ from groundeffect.aero3d.solver import assemble_vlm, solve_assembled, solve_vlm
 from groundeffect.errors import GeometryError, InputError
 from groundeffect.geometry.planform import AVL_COMPONENT_CORE, AircraftGeometry
 
-from vlm_wings import rectangular
+from vlm_wings import rectangular, two_strip_horseshoes
 
 RNG = np.random.default_rng(11)
-
-
-def _two_strips():
-    a = np.array([[0.0, 0.2, 1.0], [0.3, 0.2, 0.95], [0.6, 0.2, 0.9],
-                  [0.05, 0.7, 1.1], [0.35, 0.7, 1.05], [0.65, 0.7, 1.0]])
-    b = a + np.array([0.02, 0.5, 0.01])
-    nxt = np.array([1, 2, -1, 4, 5, -1])
-    an = np.where((nxt >= 0)[:, None], a[np.maximum(nxt, 0)], a + [0.2, 0.0, -0.03])
-    bn = np.where((nxt >= 0)[:, None], b[np.maximum(nxt, 0)], b + [0.2, 0.0, -0.03])
-    return a, b, an, bn, nxt
 
 
 # --- kernels -------------------------------------------------------------------------------
@@ -69,7 +59,7 @@ def test_numba_kernel_equals_reference_with_tilted_legs_and_core(mirror_y, groun
     """The fast kernel against the numpy reference built leg by leg, legs tilted by 5 deg
     (AVL's body axis at alpha = 5 deg); with a per-horseshoe Leishman core acting between
     groups only (each entry equals the cored or the plain reference)."""
-    a, b, an, bn, nxt = _two_strips()
+    a, b, an, bn, nxt = two_strip_horseshoes()
     p = RNG.normal(size=(30, 3)) * 0.5 + [0.5, 0.5, 1.0]
     e = np.array([math.cos(0.087), 0.0, -math.sin(0.087)])
     kw = dict(mirror_y=mirror_y, ground=ground, leg_direction=e)
@@ -87,7 +77,7 @@ def test_numba_kernel_equals_reference_with_tilted_legs_and_core(mirror_y, groun
 
 
 def test_kernel_refuses_bad_options():
-    a, b, an, bn, nxt = _two_strips()
+    a, b, an, bn, nxt = two_strip_horseshoes()
     p = np.zeros((2, 3))
     with pytest.raises(ValueError, match="x-z plane"):
         horseshoe_influence(p, a, b, an, bn, nxt, leg_direction=(0.6, 0.8, 0.0))

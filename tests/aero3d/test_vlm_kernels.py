@@ -8,6 +8,8 @@ import pytest
 from groundeffect.aero3d.kernels import (horseshoe_influence, horseshoe_influence_reference,
                                          segment_influence, semi_infinite_influence)
 
+from vlm_wings import two_strip_horseshoes
+
 RNG = np.random.default_rng(7)
 
 
@@ -88,12 +90,7 @@ def test_wake_core_leg_matches_its_closed_form_and_vanishes_far_away():
                                                        (True, True, 0.1)])
 def test_numba_kernel_equals_numpy_reference(mirror_y, ground, wake_core):
     # two strips of three chordwise panels each, with legs chained through next_index
-    a = np.array([[0.0, 0.2, 1.0], [0.3, 0.2, 0.95], [0.6, 0.2, 0.9],
-                  [0.05, 0.7, 1.1], [0.35, 0.7, 1.05], [0.65, 0.7, 1.0]])
-    b = a + np.array([0.02, 0.5, 0.01])
-    nxt = np.array([1, 2, -1, 4, 5, -1])
-    an = np.where((nxt >= 0)[:, None], a[np.maximum(nxt, 0)], a + [0.2, 0.0, -0.03])
-    bn = np.where((nxt >= 0)[:, None], b[np.maximum(nxt, 0)], b + [0.2, 0.0, -0.03])
+    a, b, an, bn, nxt = two_strip_horseshoes()
     p = RNG.normal(size=(30, 3)) + [0.5, 0.5, 1.0]
     fast = horseshoe_influence(p, a, b, an, bn, nxt, mirror_y=mirror_y, ground=ground,
                                wake_core=wake_core)

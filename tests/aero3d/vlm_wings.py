@@ -69,3 +69,16 @@ def lifting_line_rectangular(AR, n_terms=60):
     M = np.sin(np.outer(th, n)) * (mu * n[None, :] + np.sin(th)[:, None])
     A = np.linalg.solve(M, mu * np.sin(th))
     return np.pi * AR * A[0]
+
+
+def two_strip_horseshoes():
+    """Kernel test case: two strips of three chordwise horseshoes each, legs chained through
+    ``next_index``, trailing-edge nodes 0.2 m behind the last panels: (a, b, a_next, b_next,
+    next_index)."""
+    a = np.array([[0.0, 0.2, 1.0], [0.3, 0.2, 0.95], [0.6, 0.2, 0.9],
+                  [0.05, 0.7, 1.1], [0.35, 0.7, 1.05], [0.65, 0.7, 1.0]])
+    b = a + np.array([0.02, 0.5, 0.01])
+    nxt = np.array([1, 2, -1, 4, 5, -1])
+    an = np.where((nxt >= 0)[:, None], a[np.maximum(nxt, 0)], a + [0.2, 0.0, -0.03])
+    bn = np.where((nxt >= 0)[:, None], b[np.maximum(nxt, 0)], b + [0.2, 0.0, -0.03])
+    return a, b, an, bn, nxt

@@ -156,16 +156,23 @@ def horseshoe_influence_reference(points, a, b, a_next, b_next, next_index, *,
 
 
 @njit(cache=True, fastmath=False, inline="always")
-def _seg(r1x, r1y, r1z, n1, u1x, u1y, u1z, r2x, r2y, r2z, n2, u2x, u2y, u2z, cc, core):
-    """Unit segment from the node at r1 (= p - start) to the node at r2, without 1/(4 pi):
-    n = |r|, u = r/|r|; zero inside the core. Written without branches on arrays so that
-    the panel loop of the kernel vectorises."""
+def _segment_parts(r1x, r1y, r1z, r2x, r2y, r2z):
+    """r1 x r2, its square, r0 = r1 - r2 (the segment, start to end) and its square."""
     cx = r1y * r2z - r1z * r2y
     cy = r1z * r2x - r1x * r2z
     cz = r1x * r2y - r1y * r2x
     c2 = cx * cx + cy * cy + cz * cz
     r0x, r0y, r0z = r1x - r2x, r1y - r2y, r1z - r2z
     l2 = r0x * r0x + r0y * r0y + r0z * r0z
+    return cx, cy, cz, c2, r0x, r0y, r0z, l2
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _seg(r1x, r1y, r1z, n1, u1x, u1y, u1z, r2x, r2y, r2z, n2, u2x, u2y, u2z, cc, core):
+    """Unit segment from the node at r1 (= p - start) to the node at r2, without 1/(4 pi):
+    n = |r|, u = r/|r|; zero inside the core. Written without branches on arrays so that
+    the panel loop of the kernel vectorises."""
+    cx, cy, cz, c2, r0x, r0y, r0z, l2 = _segment_parts(r1x, r1y, r1z, r2x, r2y, r2z)
     lim = cc * l2
     ok = (c2 > lim) & (n1 > core) & (n2 > core)
     k = (r0x * (u1x - u2x) + r0y * (u1y - u2y) + r0z * (u1z - u2z)) / (c2 if ok else 1.0)
@@ -188,13 +195,40 @@ def _leg(rx, ry, rz, nr, ir, ex, ez, last, cc, core):
 
 
 @njit(cache=True, fastmath=False, inline="always")
+def _add(j, sign, bx, by, bz, lx_, ly_, lz_, vx, vy, vz, lx, ly, lz):
+    """Accumulate copy ``sign`` of horseshoe j: its bound segment into v, its legs into l."""
+    vx[j] += sign * bx
+    vy[j] += sign * by
+    vz[j] += sign * bz
+    lx[j] += sign * lx_
+    ly[j] += sign * ly_
+    lz[j] += sign * lz_
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _nodes(px, py, pz, A, B, AN, BN, j, fy, fz, core):
+    """Offsets p - node of the four nodes of horseshoe j's copy (fy, fz reflections), their
+    distances and inverse distances (at most 1 / core)."""
+    ax, ay, az = px - A[0, j], py - fy * A[1, j], pz - fz * A[2, j]
+    bx, by, bz = px - B[0, j], py - fy * B[1, j], pz - fz * B[2, j]
+    cx, cy, cz = px - AN[0, j], py - fy * AN[1, j], pz - fz * AN[2, j]
+    dx, dy, dz = px - BN[0, j], py - fy * BN[1, j], pz - fz * BN[2, j]
+    na = math.sqrt(ax * ax + ay * ay + az * az)
+    nb = math.sqrt(bx * bx + by * by + bz * bz)
+    nc = math.sqrt(cx * cx + cy * cy + cz * cz)
+    nd = math.sqrt(dx * dx + dy * dy + dz * dz)
+    return (ax, ay, az, na, 1.0 / max(na, core), bx, by, bz, nb, 1.0 / max(nb, core),
+            cx, cy, cz, nc, 1.0 / max(nc, core), dx, dy, dz, nd, 1.0 / max(nd, core))
+
+
+@njit(cache=True, fastmath=False, inline="always")
 def _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, rw2, tsurf,
-                   ssurf, ex, ez, out):
+                   ssurf, ex, ez, rc4s, cored, out):
     """Row i of the influence tensor (all panels at point i), written into ``out``; legs
-    along (ex, 0, ez) (reflected with the ground images)."""
+    along (ex, 0, ez) (reflected with the ground images); with ``cored``, AVL's core
+    (:func:`_copy_cored`), else the plain kernel (:func:`_copy_plain`)."""
     n_s = A.shape[1]
     n_copy = (2 if mirror_y else 1) * (2 if ground else 1)
-    cc = core * core
     px, py, pz = points[i, 0], points[i, 1], points[i, 2]
     vx = np.zeros(n_s)
     vy = np.zeros(n_s)
@@ -205,41 +239,71 @@ def _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, r
     for c in range(n_copy):
         fy = -1.0 if (mirror_y and c % 2 == 1) else 1.0
         fz = -1.0 if (ground and c >= n_copy // 2) else 1.0
-        sign = fy * fz  # each reflection reverses the sense of circulation
-        ezc = fz * ez
-        for j in range(n_s):
-            # four nodes: a, b, a_next, b_next
-            ax, ay, az = px - A[0, j], py - fy * A[1, j], pz - fz * A[2, j]
-            bx, by, bz = px - B[0, j], py - fy * B[1, j], pz - fz * B[2, j]
-            cx, cy, cz = px - AN[0, j], py - fy * AN[1, j], pz - fz * AN[2, j]
-            dx, dy, dz = px - BN[0, j], py - fy * BN[1, j], pz - fz * BN[2, j]
-            na = math.sqrt(ax * ax + ay * ay + az * az)
-            nb = math.sqrt(bx * bx + by * by + bz * bz)
-            nc = math.sqrt(cx * cx + cy * cy + cz * cz)
-            nd = math.sqrt(dx * dx + dy * dy + dz * dz)
-            ia = 1.0 / max(na, core)
-            ib = 1.0 / max(nb, core)
-            ic = 1.0 / max(nc, core)
-            id_ = 1.0 / max(nd, core)
-            u0, v0, w0 = _seg(ax, ay, az, na, ax * ia, ay * ia, az * ia,
-                              bx, by, bz, nb, bx * ib, by * ib, bz * ib, cc, core)
-            u1, v1, w1 = _seg(ax, ay, az, na, ax * ia, ay * ia, az * ia,
-                              cx, cy, cz, nc, cx * ic, cy * ic, cz * ic, cc, core)
-            u2, v2, w2 = _seg(bx, by, bz, nb, bx * ib, by * ib, bz * ib,
-                              dx, dy, dz, nd, dx * id_, dy * id_, dz * id_, cc, core)
-            # semi-infinite legs from the trailing-edge nodes (last panels)
-            rc2 = rw2 if ssurf[j] != tsurf[i] else 0.0  # the core acts across surfaces only
-            qx, qy, qz, q2, fd = _leg(dx, dy, dz, nd, id_, ex, ezc, last[j], cc, core)
-            fd = fd / (q2 + rc2 if fd != 0.0 else 1.0)
-            sx, sy, sz, s2, fc = _leg(cx, cy, cz, nc, ic, ex, ezc, last[j], cc, core)
-            fc = fc / (s2 + rc2 if fc != 0.0 else 1.0)
-            vx[j] += sign * u0
-            vy[j] += sign * v0
-            vz[j] += sign * w0
-            lx[j] += sign * (u2 - u1 + fd * qx - fc * sx)
-            ly[j] += sign * (v2 - v1 + fd * qy - fc * sy)
-            lz[j] += sign * (w2 - w1 + fd * qz - fc * sz)
+        if cored:
+            _copy_cored(i, px, py, pz, A, B, AN, BN, last, core, rc4s, tsurf, ssurf, ex, ez,
+                        fy, fz, vx, vy, vz, lx, ly, lz)
+        else:
+            _copy_plain(i, px, py, pz, A, B, AN, BN, last, core, rw2, tsurf, ssurf, ex, ez,
+                        fy, fz, vx, vy, vz, lx, ly, lz)
     _finish_row(i, nxt, vx, vy, vz, lx, ly, lz, out)
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _copy_plain(i, px, py, pz, A, B, AN, BN, last, core, rw2, tsurf, ssurf, ex, ez, fy, fz,
+                vx, vy, vz, lx, ly, lz):
+    """One copy (fy, fz) of every horseshoe at point i, accumulated into v (bound segments)
+    and l (legs)."""
+    cc = core * core
+    sign = fy * fz  # each reflection reverses the sense of circulation
+    ezc = fz * ez
+    for j in range(A.shape[1]):
+        # four nodes: a, b, a_next, b_next
+        (ax, ay, az, na, ia, bx, by, bz, nb, ib, cx, cy, cz, nc, ic,
+         dx, dy, dz, nd, id_) = _nodes(px, py, pz, A, B, AN, BN, j, fy, fz, core)
+        u0, v0, w0 = _seg(ax, ay, az, na, ax * ia, ay * ia, az * ia,
+                          bx, by, bz, nb, bx * ib, by * ib, bz * ib, cc, core)
+        u1, v1, w1 = _seg(ax, ay, az, na, ax * ia, ay * ia, az * ia,
+                          cx, cy, cz, nc, cx * ic, cy * ic, cz * ic, cc, core)
+        u2, v2, w2 = _seg(bx, by, bz, nb, bx * ib, by * ib, bz * ib,
+                          dx, dy, dz, nd, dx * id_, dy * id_, dz * id_, cc, core)
+        # semi-infinite legs from the trailing-edge nodes (last panels)
+        rc2 = rw2 if ssurf[j] != tsurf[i] else 0.0  # the core acts across surfaces only
+        qx, qy, qz, q2, fd = _leg(dx, dy, dz, nd, id_, ex, ezc, last[j], cc, core)
+        fd = fd / (q2 + rc2 if fd != 0.0 else 1.0)
+        sx, sy, sz, s2, fc = _leg(cx, cy, cz, nc, ic, ex, ezc, last[j], cc, core)
+        fc = fc / (s2 + rc2 if fc != 0.0 else 1.0)
+        _add(j, sign, u0, v0, w0, u2 - u1 + fd * qx - fc * sx, v2 - v1 + fd * qy - fc * sy,
+             w2 - w1 + fd * qz - fc * sz, vx, vy, vz, lx, ly, lz)
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _copy_cored(i, px, py, pz, A, B, AN, BN, last, core, rc4s, tsurf, ssurf, ex, ez, fy, fz,
+                vx, vy, vz, lx, ly, lz):
+    """As :func:`_copy_plain`, with AVL's inter-component vortex core: horseshoe j acting on
+    a point of another group (``ssurf[j] != tsurf[i]``) has Leishman's core r_c^4 =
+    ``rc4s[j]`` on its bound segment and legs, in every image copy; 0 within a group."""
+    cc = core * core
+    sign = fy * fz
+    ezc = fz * ez
+    for j in range(A.shape[1]):
+        rc4 = rc4s[j] if ssurf[j] != tsurf[i] else 0.0
+        (ax, ay, az, na, ia, bx, by, bz, nb, ib, cx, cy, cz, nc, ic,
+         dx, dy, dz, nd, id_) = _nodes(px, py, pz, A, B, AN, BN, j, fy, fz, core)
+        a2, b2 = na * na, nb * nb
+        ja = 1.0 / max(math.sqrt(math.sqrt(a2 * a2 + rc4)), core)  # cored distances
+        jb = 1.0 / max(math.sqrt(math.sqrt(b2 * b2 + rc4)), core)
+        u0, v0, w0 = _seg_leishman(ax, ay, az, na, ax * ja, ay * ja, az * ja,
+                                   bx, by, bz, nb, bx * jb, by * jb, bz * jb, rc4, cc, core)
+        u1, v1, w1 = _seg_leishman(ax, ay, az, na, ax * ia, ay * ia, az * ia,
+                                   cx, cy, cz, nc, cx * ic, cy * ic, cz * ic, rc4, cc, core)
+        u2, v2, w2 = _seg_leishman(bx, by, bz, nb, bx * ib, by * ib, bz * ib,
+                                   dx, dy, dz, nd, dx * id_, dy * id_, dz * id_, rc4, cc, core)
+        qx, qy, qz, q2, fd = _leg(dx, dy, dz, nd, id_, ex, ezc, last[j], cc, core)
+        fd = fd / (math.sqrt(q2 * q2 + rc4) if fd != 0.0 else 1.0)
+        sx, sy, sz, s2, fc = _leg(cx, cy, cz, nc, ic, ex, ezc, last[j], cc, core)
+        fc = fc / (math.sqrt(s2 * s2 + rc4) if fc != 0.0 else 1.0)
+        _add(j, sign, u0, v0, w0, u2 - u1 + fd * qx - fc * sx, v2 - v1 + fd * qy - fc * sy,
+             w2 - w1 + fd * qz - fc * sz, vx, vy, vz, lx, ly, lz)
 
 
 @njit(cache=True, fastmath=False, inline="always")
@@ -265,76 +329,12 @@ def _seg_leishman(r1x, r1y, r1z, n1, u1x, u1y, u1z, r2x, r2y, r2z, n2, u2x, u2y,
     field times d^2 / sqrt(d^4 + r_c^4) (AVL's VORVELC); ``u`` are r / |r| (cored distances
     for AVL's bound segment, plain for its legs); zero inside the vanishing core, as
     :func:`_seg`."""
-    cx = r1y * r2z - r1z * r2y
-    cy = r1z * r2x - r1x * r2z
-    cz = r1x * r2y - r1y * r2x
-    c2 = cx * cx + cy * cy + cz * cz
-    r0x, r0y, r0z = r1x - r2x, r1y - r2y, r1z - r2z
-    l2 = r0x * r0x + r0y * r0y + r0z * r0z
+    cx, cy, cz, c2, r0x, r0y, r0z, l2 = _segment_parts(r1x, r1y, r1z, r2x, r2y, r2z)
     ok = (c2 > cc * l2) & (n1 > core) & (n2 > core)
     den = math.sqrt(c2 * c2 + l2 * l2 * rc4)
     k = (r0x * (u1x - u2x) + r0y * (u1y - u2y) + r0z * (u1z - u2z)) / (den if ok else 1.0)
     k = k if ok else 0.0
     return k * cx, k * cy, k * cz
-
-
-@njit(cache=True, fastmath=False, inline="always")
-def _influence_row_cored(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, rc4s,
-                         tsurf, ssurf, ex, ez, out):
-    """As :func:`_influence_row`, with AVL's inter-component vortex core: horseshoe j acting
-    on a point of another group (``ssurf[j] != tsurf[i]``) has Leishman's core r_c^4 =
-    ``rc4s[j]`` on its bound segment and legs, in every image copy; 0 within a group."""
-    n_s = A.shape[1]
-    n_copy = (2 if mirror_y else 1) * (2 if ground else 1)
-    cc = core * core
-    px, py, pz = points[i, 0], points[i, 1], points[i, 2]
-    vx = np.zeros(n_s)
-    vy = np.zeros(n_s)
-    vz = np.zeros(n_s)
-    lx = np.zeros(n_s)
-    ly = np.zeros(n_s)
-    lz = np.zeros(n_s)
-    for c in range(n_copy):
-        fy = -1.0 if (mirror_y and c % 2 == 1) else 1.0
-        fz = -1.0 if (ground and c >= n_copy // 2) else 1.0
-        sign = fy * fz
-        ezc = fz * ez
-        for j in range(n_s):
-            rc4 = rc4s[j] if ssurf[j] != tsurf[i] else 0.0
-            ax, ay, az = px - A[0, j], py - fy * A[1, j], pz - fz * A[2, j]
-            bx, by, bz = px - B[0, j], py - fy * B[1, j], pz - fz * B[2, j]
-            cx, cy, cz = px - AN[0, j], py - fy * AN[1, j], pz - fz * AN[2, j]
-            dx, dy, dz = px - BN[0, j], py - fy * BN[1, j], pz - fz * BN[2, j]
-            a2 = ax * ax + ay * ay + az * az
-            b2 = bx * bx + by * by + bz * bz
-            na = math.sqrt(a2)
-            nb = math.sqrt(b2)
-            nc = math.sqrt(cx * cx + cy * cy + cz * cz)
-            nd = math.sqrt(dx * dx + dy * dy + dz * dz)
-            ia = 1.0 / max(na, core)
-            ib = 1.0 / max(nb, core)
-            ic = 1.0 / max(nc, core)
-            id_ = 1.0 / max(nd, core)
-            ja = 1.0 / max(math.sqrt(math.sqrt(a2 * a2 + rc4)), core)  # cored distances
-            jb = 1.0 / max(math.sqrt(math.sqrt(b2 * b2 + rc4)), core)
-            u0, v0, w0 = _seg_leishman(ax, ay, az, na, ax * ja, ay * ja, az * ja,
-                                       bx, by, bz, nb, bx * jb, by * jb, bz * jb, rc4, cc, core)
-            u1, v1, w1 = _seg_leishman(ax, ay, az, na, ax * ia, ay * ia, az * ia,
-                                       cx, cy, cz, nc, cx * ic, cy * ic, cz * ic, rc4, cc, core)
-            u2, v2, w2 = _seg_leishman(bx, by, bz, nb, bx * ib, by * ib, bz * ib,
-                                       dx, dy, dz, nd, dx * id_, dy * id_, dz * id_, rc4, cc,
-                                       core)
-            qx, qy, qz, q2, fd = _leg(dx, dy, dz, nd, id_, ex, ezc, last[j], cc, core)
-            fd = fd / (math.sqrt(q2 * q2 + rc4) if fd != 0.0 else 1.0)
-            sx, sy, sz, s2, fc = _leg(cx, cy, cz, nc, ic, ex, ezc, last[j], cc, core)
-            fc = fc / (math.sqrt(s2 * s2 + rc4) if fc != 0.0 else 1.0)
-            vx[j] += sign * u0
-            vy[j] += sign * v0
-            vz[j] += sign * w0
-            lx[j] += sign * (u2 - u1 + fd * qx - fc * sx)
-            ly[j] += sign * (v2 - v1 + fd * qy - fc * sy)
-            lz[j] += sign * (w2 - w1 + fd * qz - fc * sz)
-    _finish_row(i, nxt, vx, vy, vz, lx, ly, lz, out)
 
 
 @njit(cache=True, fastmath=False)
@@ -352,14 +352,9 @@ def _influence_parallel(points, a, b, an, bn, nxt, mirror_y, ground, core, rw2, 
                         ex, ez, rc4s, cored):
     A, B, AN, BN, last = _prepare(a, b, an, bn, nxt)
     out = np.zeros((points.shape[0], a.shape[0], 3))
-    if cored:
-        for i in prange(points.shape[0]):
-            _influence_row_cored(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core,
-                                 rc4s, tsurf, ssurf, ex, ez, out)
-    else:
-        for i in prange(points.shape[0]):
-            _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, rw2,
-                           tsurf, ssurf, ex, ez, out)
+    for i in prange(points.shape[0]):
+        _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, rw2, tsurf,
+                       ssurf, ex, ez, rc4s, cored, out)
     return out
 
 
