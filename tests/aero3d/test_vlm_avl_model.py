@@ -222,3 +222,16 @@ def test_model_options_refuse_bad_values():
         solve_vlm(g, alpha=0.0, H=None, trailing_legs="wind")
     with pytest.raises(InputError, match="wake_core"):
         solve_vlm(_with_core(g), alpha=0.0, H=None, wake_core=0.1)
+
+
+def test_avl_rule_is_body_in_free_air_and_freestream_in_ground_effect():
+    """The .avl default: AVL's legs in free air, ours near the ground (body legs would
+    descend into the ground, docs/vlm_solver.md)."""
+    g = dataclasses.replace(rectangular(n_span=8, tail=True), trailing_legs="avl")
+    assert assemble_vlm(g, alpha=0.05, H=None).trailing_legs == "body"
+    assert assemble_vlm(g, alpha=0.05, H=0.5).trailing_legs == "freestream"
+    a = solve_vlm(g, alpha=0.05, H=0.5)
+    b = solve_vlm(g, alpha=0.05, H=0.5, trailing_legs="freestream")
+    assert a.CL == b.CL and a.Cm == b.Cm
+    c = solve_vlm(g, alpha=0.05, H=None)
+    assert c.Cm == solve_vlm(g, alpha=0.05, H=None, trailing_legs="body").Cm

@@ -93,7 +93,7 @@ def test_avl_and_toml_of_the_same_aircraft_solve_alike(paper_aircraft, z):
     g = paper_aircraft.geometry
     g = dataclasses.replace(g, surfaces=tuple(
         dataclasses.replace(s, split_at_hinge=False, incidence_rule="normals")
-        for s in g.surfaces), trailing_legs="body", component_core=(0.0, 2.0))
+        for s in g.surfaces), trailing_legs="avl", component_core=(0.0, 2.0))
     ref = solve_vlm(g, alpha=math.radians(7), H=H)
     avl = solve_vlm(a.geometry, alpha=math.radians(7), H=H,
                     control_deflections={"flap": math.radians(20)})
@@ -228,7 +228,7 @@ def test_components_and_core_are_read(tmp_path):
     an .avl geometry takes AVL's trailing legs and core."""
     g, _ = parse_avl(_avl(tmp_path, WING + TAIL))
     assert [s.component for s in g.surfaces] == [1, 2]
-    assert g.trailing_legs == "body" and g.component_core == (0.0, 2.0)
+    assert g.trailing_legs == "avl" and g.component_core == (0.0, 2.0)
     assert g.component_indices().tolist() == [0, 1]
     g, _ = parse_avl(_avl(tmp_path, WING.replace("YDUPLICATE", "INDEX\n7\nYDUPLICATE")
                           + TAIL.replace("YDUPLICATE", "COMPONENT\n7\nYDUPLICATE")))

@@ -2,7 +2,7 @@
 
 Both codes build the same mesh from a deck (AVL's SPACER/CSPACER rules, Ainc tilting the
 normals, the control panels keeping their spacing) and, for ``.avl`` decks, solve the same
-model: trailing legs along the body x axis (``trailing_legs="body"``) and AVL's
+model: trailing legs along the body x axis in free air (``trailing_legs="avl"``) and AVL's
 Leishman core between COMPONENTs (``component_core``, VRCOREW = 2 strip widths, on the AIC and
 at the force points). The decks (tests/peers/avl_cases.py) are compared as written, each
 SURFACE its own component unless the deck says otherwise: free air at alpha = 2 deg, ground
@@ -157,7 +157,7 @@ def test_the_trailing_leg_convention_matters(compared, name):
     """At alpha = 2 deg our freestream legs (the TOML model) would miss AVL by more than the
     tolerance on these decks; AVL's convention (the .avl default) reproduces it."""
     ours, ref, info = compared[name]
-    assert info["geometry"].trailing_legs == "body" and ours.alpha > 0.03
+    assert info["geometry"].trailing_legs == "avl" and ours.alpha > 0.03
     other = solve_vlm(dataclasses.replace(info["geometry"], trailing_legs="freestream"),
                       alpha=ours.alpha, H=info["ground_height_m"])
     miss = max(abs(other.CL / ref["CL"] - 1.0), abs(other.Cm / ref["Cm"] - 1.0))

@@ -227,7 +227,8 @@ def assemble_vlm(geometry: AircraftGeometry, *, alpha: float, H: float | None,
     discrete wake; a surface's own wake keeps a vanishing core. 0 (default): none.
     ``trailing_legs`` (None: ``geometry.trailing_legs``): ``"freestream"`` legs leave the
     trailing edge parallel to the freestream and the ground; ``"body"`` along the body x axis
-    (AVL's; their ground images are reflected with them). ``geometry.component_core`` (AVL's core between components,
+    (AVL's; their ground images are reflected with them); ``"avl"``: body in free air,
+    freestream in ground effect. ``geometry.component_core`` (AVL's core between components,
     on every segment of a horseshoe, in the AIC and at the force points alike) excludes
     ``wake_core``."""
     if not np.isfinite(wake_core) or wake_core < 0.0:
@@ -236,6 +237,8 @@ def assemble_vlm(geometry: AircraftGeometry, *, alpha: float, H: float | None,
     legs = geometry.trailing_legs if trailing_legs is None else trailing_legs
     if legs not in TRAILING_LEGS:
         raise InputError(f"trailing_legs {legs!r} unknown; use {' or '.join(TRAILING_LEGS)}")
+    if legs == "avl":
+        legs = "body" if H is None else "freestream"
     if lattice is None:
         lattice = build_lattice(geometry, use_symmetry=use_symmetry)
     defl = lattice.deflection_vector(control_deflections)

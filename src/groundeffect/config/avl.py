@@ -29,7 +29,8 @@ as metres):
   SECTION's for its interval (``LiftingSurface.span_intervals``). The lattice takes AVL's rules
   for ``.avl`` input: Ainc tilts the normals (``incidence_rule="normals"``), control
   panels keep their spacing across the hinge (``split_at_hinge=False``), the trailing legs
-  follow AVL's convention (``trailing_legs="body"``: along the body x axis) and a
+  follow AVL's convention in free air (``trailing_legs="avl"``: along the body x axis; in
+  ground effect along the ground, docs/vlm_solver.md) and a
   horseshoe acting on another component has AVL's core (``component_core``).
 - Vertical surfaces (sections at one y, spread in z: fins, endplates) are kept and solved
   with their ground images. A surface in the plane y = 0 (a centreline fin) is its own mirror
@@ -489,7 +490,7 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
     try:
         check_surfaces_apart(surfaces)
         geometry = AircraftGeometry(surfaces=tuple(surfaces), S_ref=sref, c_ref=cref, b_ref=bref,
-                                    x_cg=xref, z_cg=zref, trailing_legs="body",
+                                    x_cg=xref, z_cg=zref, trailing_legs="avl",
                                     component_core=max(cores)[1] if cores
                                     else AVL_COMPONENT_CORE)
     except GeometryError as exc:

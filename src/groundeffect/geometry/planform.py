@@ -50,9 +50,10 @@ MESH_RULES = ("avl", "midpoint")
 #: Where the free trailing legs run from the trailing edge (docs/vlm_solver.md):
 #: ``"freestream"`` parallel to the freestream and the ground (ours, the TOML default: a
 #: force-free wake, and in ground effect a wake that stays above the ground); ``"body"`` along
-#: the body x axis, AVL's convention (the ``.avl`` default; the freestream meets the legs at
-#: alpha, and near the ground they descend towards it). At alpha = 0 the two are one lattice.
-TRAILING_LEGS = ("freestream", "body")
+#: the body x axis, AVL's convention (the freestream meets the legs at alpha; near the ground
+#: they descend into it); ``"avl"`` (the ``.avl`` default): ``"body"`` in free air, where it is
+#: AVL's model, ``"freestream"`` in ground effect. At alpha = 0 all are one lattice.
+TRAILING_LEGS = ("freestream", "body", "avl")
 
 #: AVL's default inter-component vortex core (VRCOREC, VRCOREW): the core radius of a
 #: horseshoe acting on another component is max(VRCOREC x its strip chord, VRCOREW x its
