@@ -14,7 +14,8 @@ AVL's CDi to the same 5.7e-9. The tests assert the issue's 0.05 %.
 Where the models still differ (not compared here):
 - ground effect at alpha != 0: AVL tilts the freestream and keeps the images reflected about
   a body-axes plane (the ground condition on the horizontal ground fails at O(alpha)); here
-  the geometry rotates above a horizontal ground and the ground condition holds;
+  the geometry rotates above a horizontal ground, the ground condition holds and the legs
+  leave the trailing edge parallel to the ground (docs/vlm_solver.md says why);
 - AFILE camber: AVL splines the airfoil's mean line its own way (the ``afile`` work); the
   glider is compared with flat sections (its dihedral, Ainc, SCALE/TRANSLATE, fin and T-tail,
   components as written, kept).
