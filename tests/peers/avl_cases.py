@@ -87,6 +87,9 @@ def cases(folder: Path) -> dict[str, tuple[Path, float]]:
     put("paper_aircraft_free", _header(paper, "0 0 0"), ALPHA_FREE)
     put("paper_aircraft_free_one_component", _header(_one_component(paper), "0 0 0"),
         ALPHA_FREE)
+    # AVL's CORE line: a chord-based core (VRCOREC) that exceeds the width-based one
+    put("paper_aircraft_free_core_chord", _header(paper, "0 0 0").replace(
+        "#====", "CORE\n0.3 1.0 1.0\n#====", 1), ALPHA_FREE)
     put("glider_flat", _flat_sections((EXAMPLES / "glider.avl").read_text()), ALPHA_FREE)
     # vertical surfaces: endplates on the tips, twin fins and a centreline ventral fin
     endplates = (DECKS / "endplate_wing.avl").read_text()

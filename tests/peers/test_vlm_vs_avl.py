@@ -65,6 +65,7 @@ NAMES = [spacing_name(s, c) for s, c in SPACINGS] + [
     "tip_to_root", "cranked", "cranked_alpha0", "cranked_ground", "rect_incidence_ground",
     "wing_high_tail", "wing_high_tail_one_component", "paper_aircraft",
     "paper_aircraft_one_component", "paper_aircraft_free", "paper_aircraft_free_one_component",
+    "paper_aircraft_free_core_chord",
     "glider_flat", "endplates", "endplates_components", "endplates_alpha0", "endplates_ground",
     "endplates_components_ground", "endplates_off", "twin_fins", "twin_fins_components",
     "twin_fins_ground"]
@@ -134,6 +135,16 @@ def test_centreline_fin_carries_no_load_in_symmetric_flight(compared):
 
 def test_every_case_is_compared(compared):
     assert sorted(NAMES) == sorted(compared)
+
+
+def test_a_core_line_is_read_and_matters(compared):
+    """CORE 0.3 1.0 (a core of 0.3 strip chords, larger than 1 strip width here) moves C_m by
+    far more than the tolerance from AVL's default core, in AVL and in ours alike."""
+    ours, ref, info = compared["paper_aircraft_free_core_chord"]
+    base, ref0, _ = compared["paper_aircraft_free"]
+    assert info["geometry"].component_core == (0.3, 1.0)
+    assert abs(ref["Cm"] / ref0["Cm"] - 1.0) > 20 * REL
+    assert ours.Cm / base.Cm - 1.0 == pytest.approx(ref["Cm"] / ref0["Cm"] - 1.0, rel=1e-3)
 
 
 @pytest.mark.parametrize("written,one", [("paper_aircraft", "paper_aircraft_one_component"),

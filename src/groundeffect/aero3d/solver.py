@@ -277,12 +277,11 @@ def vortex_core_radii(geometry: AircraftGeometry, lattice: Lattice) -> np.ndarra
     w = np.hypot(lattice.b[:, 1] - lattice.a[:, 1], lattice.b[:, 2] - lattice.a[:, 2])
     chord = np.zeros(lattice.n_panels)
     if vrc > 0.0:
-        front = np.full(lattice.strip_y.size, -1)
+        k = np.arange(lattice.n_panels)  # first and last panel of each strip
+        front = np.full(lattice.strip_y.size, lattice.n_panels)
         aft = np.full(lattice.strip_y.size, -1)
-        for k in range(lattice.n_panels - 1, -1, -1):  # first and last panel of each strip
-            front[lattice.strip_index[k]] = k
-        for k in range(lattice.n_panels):
-            aft[lattice.strip_index[k]] = k
+        np.minimum.at(front, lattice.strip_index, k)
+        np.maximum.at(aft, lattice.strip_index, k)
         c = lattice.corners
         left = np.linalg.norm(c[aft, 3] - c[front, 0], axis=1)
         right = np.linalg.norm(c[aft, 2] - c[front, 1], axis=1)
