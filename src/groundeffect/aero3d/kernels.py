@@ -20,7 +20,7 @@ to an end point, below ``core`` [m], default :data:`CORE`) gets zero, not NaN. T
 run from the trailing-edge nodes to infinity along ``leg_direction`` (default +x in the ground
 frame: parallel to the ground, downstream; AVL's body x axis when the solver asks for it),
 reflected with the ground images. AVL's inter-component vortex core (Leishman's, ``vortex_core``
-per horseshoe, between groups only) runs in a second row function, so the plain kernel's
+per horseshoe, between groups only) runs in a second per-copy loop, so the plain loop's
 arithmetic is unchanged by it. The numpy functions are the reference; the numba kernel
 :func:`horseshoe_influence` is the fast path of the solver (tested against them).
 """
