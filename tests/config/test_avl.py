@@ -240,7 +240,8 @@ def test_components_and_core_are_read(tmp_path):
 
 @pytest.mark.parametrize("body, needle", [
     (WING.replace("YDUPLICATE", "COMPONENT\n1.5\nYDUPLICATE"), "COMPONENT 1.5 must be a whole"),
-    ("CORE\n0.0 -2.0 1.0\n" + WING, "VRCOREW = -2 must be >= 0"),
+    ("CORE\n0.0 -2.0 1.0\n" + WING, "VRCOREW = -2: give VRCOREC in [0, 5]"),
+    ("CORE\n9.0 2.0 1.0\n" + WING, "VRCOREC = 9, VRCOREW = 2: give"),
     ("CORE\n0.0 2.0\n" + WING, "CORE VRCOREC VRCOREW SRCORE (3 numbers)"),
 ])
 def test_bad_components_and_cores_refused(tmp_path, body, needle):

@@ -301,9 +301,10 @@ def _core_line(lines: _Lines) -> tuple[int, tuple[float, float]]:
     """CORE: (line number, (VRCOREC, VRCOREW)); SRCORE (bodies) is read and not used."""
     lineno = lines.peek()[0]
     vrc, vrw, _ = lines.numbers("CORE VRCOREC VRCOREW SRCORE", 3, 3)
-    if vrc < 0 or vrw < 0:
+    if not (0.0 <= vrc <= 5.0 and 0.0 <= vrw <= 10.0):
         raise ConfigError(f"{show_path(lines.path)}: line {lineno}: CORE VRCOREC = {vrc:g}, "
-                          f"VRCOREW = {vrw:g} must be >= 0")
+                          f"VRCOREW = {vrw:g}: give VRCOREC in [0, 5] strip chords and "
+                          "VRCOREW in [0, 10] strip widths (AVL's own limits)")
     return lineno, (float(vrc), float(vrw))
 
 
