@@ -214,6 +214,8 @@ def test_model_options_refuse_bad_values():
     g = rectangular(n_span=8, tail=True)
     with pytest.raises(GeometryError, match="trailing_legs"):
         dataclasses.replace(g, trailing_legs="wind")
+    with pytest.raises(GeometryError, match="trefftz_rule"):
+        dataclasses.replace(g, trefftz_rule="avl")
     with pytest.raises(GeometryError, match="component_core"):
         dataclasses.replace(g, component_core=(0.0, -1.0))
     with pytest.raises(GeometryError, match="component"):
@@ -235,3 +237,32 @@ def test_avl_rule_is_body_in_free_air_and_freestream_in_ground_effect():
     assert a.CL == b.CL and a.Cm == b.Cm
     c = solve_vlm(g, alpha=0.05, H=None)
     assert c.Cm == solve_vlm(g, alpha=0.05, H=None, trailing_legs="body").Cm
+
+
+
+def _span_efficiency(g, alpha=0.05):
+    s = solve_vlm(g, alpha=alpha, H=None)
+    return s.CL ** 2 / (math.pi * g.b_ref ** 2 / g.S_ref * s.CDi)
+
+
+def test_avl_trefftz_rule_converges_at_ten_strips():
+    """AVL's Trefftz rule (the normal velocity at each strip's control-point station, the
+    middle of the strip in the spacing variable) gives a rectangular AR 6 wing's span
+    efficiency converged at 10 strips (measured spread 1.3e-4 over 10 .. 40); at the strips'
+    midpoints it converges at first order (3.4 % from 10 to 20 strips)."""
+    e = {rule: [_span_efficiency(dataclasses.replace(rectangular(AR=6.0, n_span=n),
+                                                     trefftz_rule=rule))
+                for n in (10, 20, 40)] for rule in ("control_station", "midpoint")}
+    assert max(e["control_station"]) - min(e["control_station"]) < 5e-4
+    d = np.abs(np.diff(e["midpoint"]))
+    assert d[0] > 0.02 and d[0] / d[1] == pytest.approx(2.0, rel=0.15)
+
+
+@pytest.mark.parametrize("H", [None, 0.5])
+def test_avl_trefftz_rule_is_left_right_symmetric(H):
+    g = dataclasses.replace(_with_core(rectangular(n_span=10, tail=True)),
+                            trefftz_rule="control_station",
+                            trailing_legs="avl")
+    half = solve_vlm(g, alpha=0.06, H=H)
+    full = solve_vlm(g, alpha=0.06, H=H, use_symmetry=False)
+    assert full.CDi == pytest.approx(half.CDi, rel=1e-9)

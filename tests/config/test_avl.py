@@ -83,7 +83,8 @@ def test_avl_and_toml_of_the_same_aircraft_solve_alike(paper_aircraft, z):
     surfaces take AVL's control rule (the panels keep their spacing across the hinge; the TOML
     default makes the hinge a panel edge: with the 20 deg flap on 8 chordwise panels that gives
     C_L 2 % higher in free air at 7 deg, see docs/vlm_solver.md), AVL's trailing legs and its
-    core between the two components (wing, tail: each its own, as in the deck and in TOML)."""
+    core between the two components (wing, tail: each its own, as in the deck and in TOML)
+    and its Trefftz rule."""
     import dataclasses
 
     from groundeffect.aero3d import solve_vlm
@@ -93,7 +94,8 @@ def test_avl_and_toml_of_the_same_aircraft_solve_alike(paper_aircraft, z):
     g = paper_aircraft.geometry
     g = dataclasses.replace(g, surfaces=tuple(
         dataclasses.replace(s, split_at_hinge=False, incidence_rule="normals")
-        for s in g.surfaces), trailing_legs="avl", component_core=(0.0, 2.0))
+        for s in g.surfaces), trailing_legs="avl", component_core=(0.0, 2.0),
+        trefftz_rule="control_station")
     ref = solve_vlm(g, alpha=math.radians(7), H=H)
     avl = solve_vlm(a.geometry, alpha=math.radians(7), H=H,
                     control_deflections={"flap": math.radians(20)})

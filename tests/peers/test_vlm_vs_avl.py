@@ -9,7 +9,9 @@ SURFACE its own component unless the deck says otherwise: free air at alpha = 2 
 effect (iZsym = 1) at alpha = 0. Measured (``PYTHONPATH=src python tools/avl_parity.py``):
 C_L and C_m agree to 5.8e-9 on every deck, the whole difference being AVL's 1/(4 pi) =
 0.079577472 (5.7e-9 above the exact value). The near-field (Kutta-Joukowski) drag equals
-AVL's CDi to the same 5.7e-9. The tests assert the issue's 0.05 %.
+AVL's CDi to the same 5.7e-9 and, with AVL's Trefftz rule (``trefftz_rule="control_station"``:
+each strip's normal velocity at its control-point station, in the plane normal to the legs),
+the Trefftz-plane CDi equals AVL's CDff to 1.1e-8. The tests assert the issue's 0.05 %.
 
 Where the models still differ (not compared here):
 - ground effect at alpha != 0: AVL tilts the freestream and keeps the images reflected about
@@ -79,14 +81,14 @@ def test_lattice_reproduces_avl_on_the_same_deck(compared, name):
 
 
 @pytest.mark.parametrize("name", NAMES)
-def test_near_field_drag_is_avls(compared, name):
+def test_drag_is_avls(compared, name):
     """The forces on the bound vortices are AVL's in every component: the near-field
-    (Kutta-Joukowski) drag is AVL's CDi (its near-field induced drag) to the same 0.05 %
-    (measured 5.7e-9). The Trefftz-plane drag is not compared: AVL takes each strip's
-    normal velocity at its control-point station, we at its trailing-edge midpoint
-    (docs/vlm_solver.md)."""
+    (Kutta-Joukowski) drag is AVL's CDi (its near-field induced drag), measured 5.7e-9; and
+    with AVL's Trefftz rule (``trefftz_rule="control_station"``) our CDi is AVL's Trefftz-plane CDff,
+    measured 1.1e-8 (twice the 1/(4 pi) offset: the drag goes as Gamma^2)."""
     ours, ref, _ = compared[name]
     assert ours.CD_near_field == pytest.approx(ref["CDi"], rel=REL)
+    assert ours.CDi == pytest.approx(ref["CDff"], rel=REL)
 
 
 def test_ground_decks_are_solved_in_ground_effect(compared):

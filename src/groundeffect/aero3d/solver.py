@@ -169,7 +169,8 @@ def kutta_joukowski_forces(a: np.ndarray, b: np.ndarray, gamma: np.ndarray,
 def trefftz_drag(te_a: np.ndarray, te_b: np.ndarray, gamma_strip: np.ndarray, *,
                  mirror_y: bool, ground: bool, core: float, wake_core: float = 0.0,
                  strip_surface: np.ndarray | None = None,
-                 vortex_core: np.ndarray | None = None) -> float:
+                 vortex_core: np.ndarray | None = None,
+                 points: np.ndarray | None = None) -> float:
     """Induced drag per unit rho V^2 from the Trefftz plane: strips with trailing-edge nodes
     ``te_a`` (left), ``te_b`` (right) (S, 3) and circulations (S,); images and the wake core
     as in the kernels (2-D vortex velocity Gamma r / (2 pi (r^2 + r_c^2)), between strips of
@@ -177,7 +178,8 @@ def trefftz_drag(te_a: np.ndarray, te_b: np.ndarray, gamma_strip: np.ndarray, *,
     inter-component core instead, Gamma r / (2 pi sqrt(r^4 + r_c^4)), between strips of
     different ``strip_surface``, on the vortices and their y-images but not the ground images
     (as AVL's atpforc.f with YDUPLICATE surfaces and iZsym = 1; the y-images are the other
-    half's real vortices, so a halved system gives the full one's drag)."""
+    half's real vortices, so a halved system gives the full one's drag). ``points`` (S, 3):
+    where each strip's normal velocity is taken (None: the midpoint of te_a, te_b)."""
     fy, fz = np.array([1.0, -1.0, 1.0]), np.array([1.0, 1.0, -1.0])
     pos, strength = [te_b, te_a], [gamma_strip, -gamma_strip]
     if mirror_y:
@@ -186,7 +188,7 @@ def trefftz_drag(te_a: np.ndarray, te_b: np.ndarray, gamma_strip: np.ndarray, *,
         pos, strength = pos + [p * fz for p in pos], strength + [-g for g in strength]
     yz0 = np.concatenate(pos)[:, 1:]
     g0 = np.concatenate(strength)
-    m = 0.5 * (te_a + te_b)[:, 1:]
+    m = (0.5 * (te_a + te_b) if points is None else np.asarray(points, float))[:, 1:]
     r = m[:, None, :] - yz0[None, :, :]
     r2 = np.sum(r * r, axis=-1)
     rc2 = np.full(r2.shape, wake_core ** 2)
@@ -342,6 +344,23 @@ def solve_vlm(geometry: AircraftGeometry, *, alpha: float, H: float | None,
     return solve_assembled(system, q_hat=q_hat, control_deflections=control_deflections)
 
 
+def _trefftz_points(system: VLMSystem, te: np.ndarray):
+    """(left, right, evaluation points) of each strip's wake in the Trefftz plane: its
+    trailing-edge nodes, in the plane normal to the legs (body axes for body legs in free
+    air, else the ground frame); the normal velocity at their midpoint
+    (``geometry.trefftz_rule`` ``"midpoint"``) or at the strip's control-point station
+    (``"control_station"``, AVL's: on AVL's flat panels its trailing-edge nodes and control
+    station are the last bound vortex's ends and control point, in y and z)."""
+    placed, lat = system.placed, system.placed.lattice
+    body = system.trailing_legs == "body" and not system.ground
+    te_a, te_b = (lat.a_next[te], lat.b_next[te]) if body else (placed.a_next[te],
+                                                                 placed.b_next[te])
+    if system.geometry.trefftz_rule == "midpoint":
+        return te_a, te_b, None
+    w = 0.5 if lat.bound_fraction is None else lat.bound_fraction[te][:, None]
+    return te_a, te_b, te_a + w * (te_b - te_a)
+
+
 def _post(system: VLMSystem, gamma: np.ndarray, q_hat: float,
           defl_map: dict[str, float]) -> VLMSolution:
     placed, lat, g = system.placed, system.placed.lattice, system.geometry
@@ -353,7 +372,8 @@ def _post(system: VLMSystem, gamma: np.ndarray, q_hat: float,
     te = lat.next_index < 0  # one trailing-edge panel per strip
     comp = g.component_indices()
     g_strip = np.bincount(lat.strip_index, weights=gamma, minlength=lat.strip_y.size)
-    D_tre = trefftz_drag(placed.a_next[te], placed.b_next[te], g_strip[lat.strip_index[te]],
+    te_a, te_b, points = _trefftz_points(system, te)
+    D_tre = trefftz_drag(te_a, te_b, g_strip[lat.strip_index[te]], points=points,
                          mirror_y=lat.symmetric, ground=system.ground, core=_core(g),
                          wake_core=system.wake_core,
                          strip_surface=comp[lat.strip_surface[lat.strip_index[te]]],

@@ -31,7 +31,9 @@ as metres):
   panels keep their spacing across the hinge (``split_at_hinge=False``), the trailing legs
   follow AVL's convention in free air (``trailing_legs="avl"``: along the body x axis; in
   ground effect along the ground, docs/vlm_solver.md) and a
-  horseshoe acting on another component has AVL's core (``component_core``).
+  horseshoe acting on another component has AVL's core (``component_core``); the Trefftz
+  plane takes the normal velocity at the control stations, as AVL
+  (``trefftz_rule="control_station"``).
 - Vertical surfaces (sections at one y, spread in z: fins, endplates) are kept and solved
   with their ground images. A surface in the plane y = 0 (a centreline fin) is its own mirror
   image and is not duplicated (``Aircraft.raw["avl"]["centreline_surfaces"]``); in symmetric
@@ -492,6 +494,7 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
         check_surfaces_apart(surfaces)
         geometry = AircraftGeometry(surfaces=tuple(surfaces), S_ref=sref, c_ref=cref, b_ref=bref,
                                     x_cg=xref, z_cg=zref, trailing_legs="avl",
+                                    trefftz_rule="control_station",
                                     component_core=max(cores)[1] if cores
                                     else AVL_COMPONENT_CORE)
     except GeometryError as exc:

@@ -55,6 +55,11 @@ MESH_RULES = ("avl", "midpoint")
 #: AVL's model, ``"freestream"`` in ground effect. At alpha = 0 all are one lattice.
 TRAILING_LEGS = ("freestream", "body", "avl")
 
+#: Where the Trefftz plane takes each strip's normal velocity (its vortices at the trailing-edge
+#: nodes, in the plane normal to the legs): ``"midpoint"`` (ours, TOML) between them;
+#: ``"control_station"`` (AVL's, the ``.avl`` default) at the strip's control-point station.
+TREFFTZ_RULES = ("midpoint", "control_station")
+
 #: AVL's default inter-component vortex core (VRCOREC, VRCOREW): the core radius of a
 #: horseshoe acting on another component is max(VRCOREC x its strip chord, VRCOREW x its
 #: strip width in the y-z plane) (AVL 3.40's avl.f defaults; a deck's CORE line overrides).
@@ -334,7 +339,8 @@ class AircraftGeometry:
 
     Vortex-lattice model options (docs/vlm_solver.md): ``trailing_legs``
     (:data:`TRAILING_LEGS`); ``component_core`` (VRCOREC, VRCOREW) [-]: AVL's core between
-    components (:data:`AVL_COMPONENT_CORE` for ``.avl`` decks), None: no core (ours).
+    components (:data:`AVL_COMPONENT_CORE` for ``.avl`` decks), None: no core (ours);
+    ``trefftz_rule`` (:data:`TREFFTZ_RULES`).
     """
 
     surfaces: tuple[LiftingSurface, ...]
@@ -346,6 +352,7 @@ class AircraftGeometry:
     height_reference: tuple[float, float] | None = None
     trailing_legs: str = "freestream"
     component_core: tuple[float, float] | None = None
+    trefftz_rule: str = "midpoint"
 
     def __post_init__(self) -> None:
         if not self.surfaces:
@@ -353,6 +360,9 @@ class AircraftGeometry:
         if self.trailing_legs not in TRAILING_LEGS:
             raise GeometryError(f"trailing_legs {self.trailing_legs!r} unknown; use "
                                 f"{' or '.join(TRAILING_LEGS)}")
+        if self.trefftz_rule not in TREFFTZ_RULES:
+            raise GeometryError(f"trefftz_rule {self.trefftz_rule!r} unknown; use "
+                                f"{' or '.join(TREFFTZ_RULES)}")
         if self.component_core is not None:
             cc = tuple(float(v) for v in self.component_core)
             if len(cc) != 2 or not all(np.isfinite(v) and v >= 0.0 for v in cc):
