@@ -3,8 +3,9 @@
 Run: ``PYTHONPATH=src python tools/avl_parity.py`` (optvl from the ``test`` extra). One row per
 deck: alpha, AVL's C_L and C_m, and our relative differences with the ``.avl`` defaults (AVL's
 trailing legs, inter-component core and Trefftz rule) in C_L, C_m, the near-field drag
-(against AVL's CDi, its near-field induced drag) and the Trefftz drag (against CDff); then the same with our TOML model (legs along the
-freestream, no core), which shows what each model difference is worth; the worst last.
+(against AVL's CDi, its near-field induced drag) and the Trefftz drag (against CDff); then
+C_L and C_m with our TOML model (legs along the freestream, no core, the midpoint Trefftz
+rule), which shows what the model differences are worth; the worst last.
 The test that asserts them is ``tests/peers/test_vlm_vs_avl.py`` (0.05 %).
 """
 

@@ -84,8 +84,8 @@ def test_lattice_reproduces_avl_on_the_same_deck(compared, name):
 def test_drag_is_avls(compared, name):
     """The forces on the bound vortices are AVL's in every component: the near-field
     (Kutta-Joukowski) drag is AVL's CDi (its near-field induced drag), measured 5.7e-9; and
-    with AVL's Trefftz rule (``trefftz_rule="control_station"``) our CDi is AVL's Trefftz-plane CDff,
-    measured 1.1e-8 (twice the 1/(4 pi) offset: the drag goes as Gamma^2)."""
+    with AVL's Trefftz rule (``trefftz_rule="control_station"``) our CDi is AVL's
+    Trefftz-plane CDff, measured 1.1e-8 (twice the 1/(4 pi) offset: the drag goes as Gamma^2)."""
     ours, ref, _ = compared[name]
     assert ours.CD_near_field == pytest.approx(ref["CDi"], rel=REL)
     assert ours.CDi == pytest.approx(ref["CDff"], rel=REL)
