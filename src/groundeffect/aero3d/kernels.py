@@ -5,10 +5,10 @@ Array-shape rule: ``points`` (P, 3), vortex end points (S, 3); an *influence* is
 per unit circulation, shape (P, S, 3) [1/m]; multiply by circulation Gamma [m^2/s] for m/s.
 A vortex A -> B of positive circulation turns by the right-hand rule about A -> B.
 
-Horseshoe (one per panel j, unit circulation): leg from +infinity along -x to the trailing-edge
+Horseshoe (one per panel j, unit circulation): leg from infinity (downstream) to the trailing-edge
 node of the left strip edge, along the left edge forward through the nodes ``a_next`` of the
 panels behind to ``a``; bound ``a`` -> ``b``; back along the right edge through ``b_next`` to the
-trailing edge and to +infinity along +x. The legs' nodes are shared with the panels behind
+trailing edge and to infinity along the legs' direction (default +x). The legs' nodes are shared with the panels behind
 (``next_index``), so the kernel sums them from the trailing edge forward: per pair it evaluates
 three finite segments (bound + one per edge) and, for trailing-edge panels, two semi-infinite
 legs, for each of the 1, 2 or 4 copies (real, y-image, ground images). The panel loop reads
@@ -182,9 +182,8 @@ def _seg(r1x, r1y, r1z, n1, u1x, u1y, u1z, r2x, r2y, r2z, n2, u2x, u2y, u2z, cc,
 @njit(cache=True, fastmath=False, inline="always")
 def _leg(rx, ry, rz, nr, ir, ex, ez, last, cc, core):
     """Semi-infinite leg from a node at r (= p - node, |r| = nr, ir = 1 / max(nr, core)) along
-    (ex, 0, ez), without
-    1/(4 pi): the cross product e x r, its square and the factor (1 + cos a1) (zero off the
-    trailing edge, ``last`` = 0, and inside the vanishing core)."""
+    (ex, 0, ez), without 1/(4 pi): the cross product e x r, its square and the factor
+    (1 + cos a1) (zero off the trailing edge, ``last`` = 0, and inside the vanishing core)."""
     cx = -ez * ry
     cy = ez * rx - ex * rz
     cz = ex * ry
