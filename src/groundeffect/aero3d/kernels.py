@@ -5,10 +5,11 @@ Array-shape rule: ``points`` (P, 3), vortex end points (S, 3); an *influence* is
 per unit circulation, shape (P, S, 3) [1/m]; multiply by circulation Gamma [m^2/s] for m/s.
 A vortex A -> B of positive circulation turns by the right-hand rule about A -> B.
 
-Horseshoe (one per panel j, unit circulation): leg from infinity (downstream) to the trailing-edge
-node of the left strip edge, along the left edge forward through the nodes ``a_next`` of the
-panels behind to ``a``; bound ``a`` -> ``b``; back along the right edge through ``b_next`` to the
-trailing edge and to infinity along the legs' direction (default +x). The legs' nodes are shared with the panels behind
+Horseshoe (one per panel j, unit circulation): leg from infinity (downstream) to the
+trailing-edge node of the left strip edge, along the left edge forward through the nodes
+``a_next`` of the panels behind to ``a``; bound ``a`` -> ``b``; back along the right edge
+through ``b_next`` to the trailing edge and to infinity along the legs' direction (default
++x). The legs' nodes are shared with the panels behind
 (``next_index``), so the kernel sums them from the trailing edge forward: per pair it evaluates
 three finite segments (bound + one per edge) and, for trailing-edge panels, two semi-infinite
 legs, for each of the 1, 2 or 4 copies (real, y-image, ground images). The panel loop reads
