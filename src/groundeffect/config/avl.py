@@ -51,9 +51,11 @@ from pathlib import Path
 import numpy as np
 
 from groundeffect.aircraft import Aircraft, AircraftParameters
-from groundeffect.config.geometry import camber_from_airfoil, check_surfaces_apart
+from groundeffect.config.geometry import check_surfaces_apart
 from groundeffect.errors import ConfigError, GeometryError, InputError
 from groundeffect.files import is_regular_file, read_text_file, show_path
+from groundeffect.geometry.airfoil import load_section
+from groundeffect.geometry.avl_camber import avl_camber_from_contour, avl_naca4_camber
 from groundeffect.geometry.planform import (AircraftGeometry, CamberLine, ControlSurface,
                                             LiftingSurface, WingSection)
 from groundeffect.limits import (ANGLE_DEG, AREA, CONTROL_GAIN, LENGTH, N_CHORD, N_SPAN,
@@ -147,30 +149,28 @@ def _keyword(line: str) -> str | None:
     return word if word in _KEYWORDS else None
 
 
-def _inline_camber(path, lineno, coords: list[tuple[float, float]], name: str) -> CamberLine:
-    """Mean line of inline airfoil coordinates (AVL ``AIRFOIL``): split at the leading edge
-    (minimum x), interpolate both sides at common x/c and average."""
-    xy = np.array(coords, dtype=float).reshape(-1, 2)
-    if xy.shape[0] < 5:
-        raise ConfigError(f"{path}: line {lineno}: AIRFOIL needs at least 5 coordinate lines")
-    k = int(np.argmin(xy[:, 0]))
-    x0, x1 = xy[k, 0], xy[:, 0].max()
-    if not x1 - x0 > 1e-9 * max(abs(x0), abs(x1), 1.0):
-        raise ConfigError(f"{path}: line {lineno}: AIRFOIL coordinates span no chord (x from "
-                          f"{x0:g} to {x1:g}); give the contour x z from trailing edge to "
-                          "trailing edge")
-    xs = (xy[:, 0] - x0) / (x1 - x0)
-    zs = (xy[:, 1] - xy[k, 1]) / (x1 - x0)
-    up, lo = (xs[: k + 1][::-1], zs[: k + 1][::-1]), (xs[k:], zs[k:])
-    xc = 0.5 * (1.0 - np.cos(np.linspace(0.0, np.pi, 41)))
+def _airfoil_range(path, lineno: int, line: str) -> tuple[float, float]:
+    """AVL's optional ``X1 X2`` after NACA / AIRFOIL / AFILE: the chord range of the airfoil
+    the section uses (clipped to 0 .. 1, as AVL; 0 .. 1 when absent)."""
+    tokens = line.replace(",", " ").split()[1:]
+    if len(tokens) < 2 or not all(is_number(t) for t in tokens[:2]):
+        return 0.0, 1.0
+    x1 = max(0.0, float(tokens[0]))
+    x2 = min(1.0, float(tokens[1]))
+    if not x1 < x2:
+        raise ConfigError(f"{show_path(path)}: line {lineno}: {tokens[0]} {tokens[1]} after "
+                          f"{line.split()[0]}: give 0 <= X1 < X2 <= 1 (the part of the airfoil "
+                          "the section uses)")
+    return x1, x2
+
+
+def _contour_camber(path, lineno: int, x, z, x_range, name: str) -> CamberLine:
+    """AVL's camber slopes of a contour (:func:`avl_camber_from_contour`), errors as
+    ConfigError naming the line."""
     try:
-        zu = np.interp(xc, *up)
-        zl = np.interp(xc, *lo)
-    except ValueError:
-        raise ConfigError(f"{path}: line {lineno}: AIRFOIL coordinates must run from the "
-                          "trailing edge over one side to the leading edge and back") from None
-    zc = 0.5 * (zu + zl)
-    return CamberLine(xc, zc - np.interp(xc, [0.0, 1.0], [zc[0], zc[-1]]), name=name)
+        return avl_camber_from_contour(x, z, x_range=x_range, name=name)
+    except GeometryError as exc:
+        raise ConfigError(f"{show_path(path)}: line {lineno}: {name}: {exc}") from None
 
 
 def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
@@ -227,13 +227,20 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
                 raise ConfigError(f"{lines.path}: line {lineno}: {line.split()[0]} before the "
                                   f"first SECTION of surface {excerpt(name)}; put it after a "
                                   "SECTION")
+            if kw in ("NACA", "AFIL", "AIRF"):
+                x_range = _airfoil_range(lines.path, lineno, line)
             if kw == "NACA":
                 ln, digits = lines.next("NACA digits")
                 d = digits.split()[0]
                 if not (d.isdigit() and len(d) == 4):
                     raise ConfigError(f"{lines.path}: line {ln}: NACA {excerpt(digits)}: only 4-digit "
                                       "sections are read; give e.g. 2412")
-                section["camber"] = _camber(lines.path, ln, f"NACA {d}", None)
+                m, p = int(d[0]) / 100.0, int(d[1]) / 10.0
+                if m > 0.0 and p == 0.0:
+                    raise ConfigError(f"{lines.path}: line {ln}: NACA {d}: a cambered section "
+                                      "needs the second digit (max camber position in tenths) "
+                                      "between 1 and 9")
+                section["camber"] = avl_naca4_camber(m, p, x_range=x_range, name=f"NACA {d}")
             elif kw == "AFIL":
                 ln, fname = lines.next("the AFILE file name")
                 fname = fname.strip().strip('"')
@@ -243,7 +250,13 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
                                       f"{excerpt(fname)} is not a file (looked for "
                                       f"{show_path(target)}); put the airfoil file beside the "
                                       ".avl file or fix the name")
-                section["camber"] = _camber(lines.path, ln, str(target), None)
+                try:
+                    contour = load_section(str(target))
+                except InputError as exc:
+                    raise ConfigError(f"{show_path(lines.path)}: line {ln}: AFILE "
+                                      f"{excerpt(fname)}: {exc}") from None
+                section["camber"] = _contour_camber(lines.path, ln, contour.x, contour.z,
+                                                    x_range, str(target))
             elif kw == "AIRF":
                 coords = []
                 while not lines.done() and _keyword(lines.peek()[1]) is None:
@@ -258,7 +271,12 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
                     coords.append(tuple(lines.number(ln, f"AIRFOIL {c}", t, LENGTH)
                                         for c, t in zip("xz", parts[:2])))
                     lines.next("airfoil coordinates")
-                section["camber"] = _inline_camber(lines.path, lineno, coords, f"{name} inline")
+                if len(coords) < 5:
+                    raise ConfigError(f"{show_path(lines.path)}: line {lineno}: AIRFOIL needs at "
+                                      "least 5 coordinate lines 'x z'")
+                xy = np.array(coords, dtype=float)
+                section["camber"] = _contour_camber(lines.path, lineno, xy[:, 0], xy[:, 1],
+                                                    x_range, f"{name} inline")
             else:
                 ln, cl = lines.next("CONTROL name gain Xhinge hx hy hz SgnDup")
                 parts = cl.split()
@@ -275,13 +293,6 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
                 sgn = lines.number(ln, "CONTROL SgnDup", parts[6]) if len(parts) >= 7 else 1.0
                 section["controls"].append((cname, gain, xh, sgn))
     return surf
-
-
-def _camber(path, lineno, spec: str, base_dir) -> CamberLine:
-    try:
-        return camber_from_airfoil(spec, base_dir=base_dir)
-    except InputError as exc:
-        raise ConfigError(f"{path}: line {lineno}: {spec}: {exc}") from None
 
 
 def _build_surface(path: Path, s: dict, iysym: bool) -> LiftingSurface | None:

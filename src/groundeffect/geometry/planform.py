@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from groundeffect.errors import GeometryError, InputError
+from groundeffect.geometry.akima import akima
 from groundeffect.limits import (ANGLE_DEG, CHORD_FRACTION, LENGTH, N_CHORD, N_SPAN,
                                  POSITIVE_LENGTH)
 from groundeffect.inputs import excerpt, parse_number
@@ -71,11 +72,16 @@ class CamberLine:
     """Mean line of a section, sampled: ``x_over_c`` ascending in [0, 1], ``z_over_c`` [-].
 
     ``name`` says where it came from (``"flat"``, ``"NACA 2412"``, a file name).
+    ``slope_table``: optional (x/c nodes ascending from 0 to 1, dz/dx there), AVL's table of
+    camber slopes (:mod:`groundeffect.geometry.avl_camber`); when given, :meth:`slope` is
+    Akima's interpolant of it (AVL's rule), else the slope of the sampled mean line.
     """
 
     x_over_c: np.ndarray
     z_over_c: np.ndarray
     name: str = "flat"
+    slope_table: tuple[np.ndarray, np.ndarray] | None = field(default=None, repr=False,
+                                                              compare=False)
 
     def __post_init__(self) -> None:
         x = np.asarray(self.x_over_c, dtype=float)
@@ -89,13 +95,27 @@ class CamberLine:
                                 "0 to 1")
         object.__setattr__(self, "x_over_c", x)
         object.__setattr__(self, "z_over_c", zc)
+        if self.slope_table is not None:
+            xs, dz = (np.asarray(a, dtype=float) for a in self.slope_table)
+            if xs.ndim != 1 or xs.shape != dz.shape or xs.size < 2:
+                raise GeometryError(f"camber line {self.name!r}: the slope table needs two 1-D "
+                                    "arrays of one length >= 2")
+            require_finite(f"camber line {self.name!r} slope table", np.concatenate([xs, dz]))
+            if np.any(np.diff(xs) <= 0) or abs(xs[0]) > 1e-9 or abs(xs[-1] - 1.0) > 1e-9:
+                raise GeometryError(f"camber line {self.name!r}: the slope table's x/c must "
+                                    "increase strictly from 0 to 1")
+            object.__setattr__(self, "slope_table", (xs, dz))
 
     @classmethod
     def flat(cls) -> "CamberLine":
         return cls(np.array([0.0, 1.0]), np.array([0.0, 0.0]), "flat")
 
     def slope(self, x_over_c):
-        """dz/dx of the mean line at ``x_over_c`` (linear interpolation of the sampled slope)."""
+        """dz/dx of the mean line at ``x_over_c``: Akima's interpolant of ``slope_table`` when
+        there is one (AVL's rule), else linear interpolation of the sampled mean line's slope
+        between the midpoints of its intervals."""
+        if self.slope_table is not None:
+            return akima(*self.slope_table, np.asarray(x_over_c, dtype=float))[0]
         x, zc = self.x_over_c, self.z_over_c
         mid = 0.5 * (x[1:] + x[:-1])
         dzdx = np.diff(zc) / np.diff(x)
