@@ -207,7 +207,16 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
             surf["translate"] = tuple(lines.numbers("TRANSLATE dX dY dZ", 3, 3, (LENGTH,) * 3))
         elif kw == "ANGL":
             surf["angle"] = lines.numbers("ANGLE dAinc", 1, 1, (ANGLE_DEG,))[0]
-        elif kw in ("COMP", "INDE", "CLAF", "DESI"):
+        elif kw == "CLAF":
+            if section is None:
+                raise ConfigError(f"{lines.path}: line {lineno}: CLAF before the first SECTION "
+                                  f"of surface {excerpt(name)}; put it after a SECTION")
+            claf = lines.numbers("CLAF factor", 1, 1)[0]
+            if not 0.0 < claf < 2.0:
+                raise ConfigError(f"{lines.path}: line {lines.items[lines.k - 1][0]}: CLAF {claf:g} must be in "
+                                  "(0, 2) (the section's lift-slope factor; 1 for none)")
+            section["claf"] = claf
+        elif kw in ("COMP", "INDE", "DESI"):
             lines.next(f"the value of {kw}")
         elif kw == "CDCL":
             lines.numbers("CDCL CL1 CD1 CL2 CD2 CL3 CD3", 6)
@@ -220,7 +229,8 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
                        "n_span": int(v[5]) if len(v) >= 7 else None,
                        "span_spacing": (_spacing(lines.path, name.strip(), "SECTION Sspace",
                                                  v[6]) if len(v) >= 7 else None),
-                       "camber": CamberLine.flat(), "controls": [], "line": lineno}
+                       "camber": CamberLine.flat(), "claf": 1.0, "controls": [],
+                       "line": lineno}
             surf["sections"].append(section)
         elif kw in ("NACA", "AFIL", "AIRF", "CONT"):
             if section is None:
@@ -337,7 +347,8 @@ def _build_surface(path: Path, s: dict, iysym: bool) -> LiftingSurface | None:
             raise ConfigError(f"{path}: line {secs[k]['line']}: surface {s['name']!r} section "
                               f"chord {chord:g}: a chord must be > 0")
         sections.append(WingSection(y=float(y), chord=float(chord), x_le=float(x), z_le=float(z),
-                                    twist=float(ainc), camber=secs[k]["camber"]))
+                                    twist=float(ainc), camber=secs[k]["camber"],
+                                    claf=float(secs[k]["claf"])))
     controls = []
     names = []
     for k in order:

@@ -319,10 +319,11 @@ def _section_chord(surface: LiftingSurface, k: int, f: float) -> np.ndarray:
     return c * np.array([np.cos(tw), 0.0, -np.sin(tw)])
 
 
-def _chordwise(n: int, spacing: float, rule: str):
-    """(edges (n + 1,), vortices (n,), control points (n,)) chord fractions of one strip."""
+def _chordwise(n: int, spacing: float, rule: str, claf: float = 1.0):
+    """(edges (n + 1,), vortices (n,), control points (n,)) chord fractions of one strip;
+    ``claf``: AVL's CLAF of the strip (moves the control points, AVL's rule only)."""
     if rule == "avl":
-        return avl_chord_spacing(n, spacing)
+        return avl_chord_spacing(n, spacing, claf)
     e = avl_spacing(n + 1, spacing)
     return e, e[:-1] + 0.25 * np.diff(e), e[:-1] + 0.75 * np.diff(e)
 
@@ -376,6 +377,9 @@ def _build_surface(surface: LiftingSurface, si: int, control_offset: int, strip_
         le_l, v_l, _, _ = _edge(surface, k, f1)
         le_r, v_r, _, _ = _edge(surface, k, f2)
         _, _, cc, tilt = _edge(surface, k, fc)
+        sec0, sec1 = surface.sections[k], surface.sections[k + 1]
+        claf = ((1.0 - fc) * sec0.chord * sec0.claf + fc * sec1.chord * sec1.claf) / cc
+        strip_base = base if claf == 1.0 else _chordwise(surface.n_chord, cp, rule, claf)
         yl, yr = le_l[1], le_r[1]
         ym = 0.5 * (yl + yr)
         ctrl = -1
@@ -385,14 +389,14 @@ def _build_surface(surface: LiftingSurface, si: int, control_offset: int, strip_
         hinge = None if ctrl < 0 else 1.0 - surface.controls[ctrl].chord_fraction
         if hinge is not None and surface.split_at_hinge:
             n_front = int(np.clip(round(surface.n_chord * hinge), 1, surface.n_chord - 1))
-            e0, v0, c0 = _chordwise(n_front, cp, rule)
-            e1, v1, c1 = _chordwise(surface.n_chord - n_front, cp, rule)
+            e0, v0, c0 = _chordwise(n_front, cp, rule, claf)
+            e1, v1, c1 = _chordwise(surface.n_chord - n_front, cp, rule, claf)
             sc = lambda x: hinge + (1.0 - hinge) * x  # noqa: E731
             edges = np.concatenate([hinge * e0, sc(e1)[1:]])
             xv = np.concatenate([hinge * v0, sc(v1)])
             xc = np.concatenate([hinge * c0, sc(c1)])
         else:
-            edges, xv, xc = base
+            edges, xv, xc = strip_base
         f0, f1e = edges[:-1], edges[1:]
         nk = f0.size
         pl = lambda f: le_l + np.asarray(f)[:, None] * v_l  # noqa: E731
@@ -425,7 +429,6 @@ def _build_surface(surface: LiftingSurface, si: int, control_offset: int, strip_
         chord = chord[None, :] - (n @ chord)[:, None] * n
         rows["ng"].append(n)
         rows["cd"].append(chord / np.linalg.norm(chord, axis=1, keepdims=True))
-        sec0, sec1 = surface.sections[k], surface.sections[k + 1]
         slope = ((1.0 - fc) * sec0.chord * sec0.camber.slope(xc)
                  + fc * sec1.chord * sec1.camber.slope(xc)) / cc
         rows["cam"].append(np.arctan(slope))

@@ -166,7 +166,11 @@ class ControlSurface:
 @dataclass(frozen=True)
 class WingSection:
     """One spanwise station of a surface: leading edge (x_le, y, z_le) [m], chord [m],
-    twist [rad] (nose up, about the leading edge) and the section's camber line."""
+    twist [rad] (nose up, about the leading edge) and the section's camber line.
+
+    ``claf`` [-]: AVL's CLAF, the section's lift-slope factor in (0, 2): the lattice moves
+    each control point from the three-quarter point of its panel's grid step by that factor
+    (AVL's CSPACER; blended between sections by chord). 1 keeps the plain lattice."""
 
     y: float
     chord: float
@@ -174,10 +178,14 @@ class WingSection:
     z_le: float = 0.0
     twist: float = 0.0
     camber: CamberLine = field(default_factory=CamberLine.flat)
+    claf: float = 1.0
 
     def __post_init__(self) -> None:
-        for n in ("y", "chord", "x_le", "z_le", "twist"):
+        for n in ("y", "chord", "x_le", "z_le", "twist", "claf"):
             require_finite(f"section {n}", getattr(self, n))
+        if not 0.0 < self.claf < 2.0:
+            raise GeometryError(f"section at y = {self.y:g} m: claf = {self.claf:g} must be in "
+                                "(0, 2) (AVL's CLAF lift-slope factor; 1 for none)")
         if self.chord <= 0:
             raise GeometryError(f"section at y = {self.y:g} m has chord {self.chord:g} m; a "
                                 "chord must be > 0")
