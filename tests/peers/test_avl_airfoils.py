@@ -188,15 +188,20 @@ def test_camber_and_its_details_move_the_answer(compared):
 
 def test_our_toml_rule_differs_from_avl_on_the_same_files(compared):
     """The TOML rule (mean line halfway between the surfaces, 41 points, linear slopes) on the
-    same Clark Y deck misses AVL's C_m by far more than the tolerance, so the peer comparison
-    can tell the two rules apart."""
-    _, ref, g, deck = compared["clarky_N8_C+1"]
-    cam = camber_from_airfoil(str(deck.parent / "clarky.dat"))
-    wing = g.wing
-    toml = dataclasses.replace(wing, sections=tuple(dataclasses.replace(s, camber=cam)
-                                                    for s in wing.sections))
-    sol = solve_vlm(dataclasses.replace(g, surfaces=(toml,)), alpha=0.0, H=None)
-    assert abs(sol.Cm / ref["Cm"] - 1) > 4 * REL, (sol.Cm, ref["Cm"])
+    same Clark Y deck misses AVL's C_m by far more than the tolerance (measured +0.44 %), so
+    the peer comparison can tell the two rules apart. Figures: run with ``-s``."""
+    for name, fname in (("clarky_N8_C+1", "clarky.dat"), ("naca2412_file_N8_C+1",
+                                                         "naca2412.dat")):
+        _, ref, g, deck = compared[name]
+        cam = camber_from_airfoil(str(deck.parent / fname))
+        wing = g.wing
+        toml = dataclasses.replace(wing, sections=tuple(dataclasses.replace(s, camber=cam)
+                                                        for s in wing.sections))
+        sol = solve_vlm(dataclasses.replace(g, surfaces=(toml,)), alpha=0.0, H=None)
+        print(f"TOML rule on {name}: C_L {sol.CL / ref['CL'] - 1:+.2e}, "
+              f"C_m {sol.Cm / ref['Cm'] - 1:+.2e} against AVL")
+        if name.startswith("clarky"):
+            assert abs(sol.Cm / ref["Cm"] - 1) > 4 * REL, (sol.Cm, ref["Cm"])
 
 
 def test_ground_deck_is_in_ground_effect(compared):

@@ -13,14 +13,18 @@ as metres):
   another plane is refused), ``SCALE``, ``TRANSLATE``, ``ANGLE`` (added to every section's
   incidence), ``SECTION`` (``Xle Yle Zle Chord Ainc [Nspan Sspace]``), ``NACA`` (4-digit mean
   line), ``AFILE`` (airfoil file, relative to the .avl file), ``AIRFOIL`` (inline coordinates),
+  each with AVL's optional ``X1 X2`` (the part of the airfoil the section uses) and read by
+  AVL's camber-slope rule (:mod:`groundeffect.geometry.avl_camber`: the contour splined, its
+  mean line at 50 points, Akima slopes), ``CLAF`` (per section: moves the control points as
+  AVL does, :attr:`WingSection.claf`),
   ``CONTROL`` (``name gain Xhinge hx hy hz SgnDup``: a trailing-edge control from x/c = Xhinge,
   over the strips between consecutive sections that carry it; deflection 0 in the geometry,
   set per name at solve time; the panels turn by gain x deflection, as in AVL). A control
   with SgnDup < 0 on a duplicated surface (an aileron: opposite deflections on the two sides)
   has no lift or pitching moment in symmetric flight and is left out; such controls are
   listed in ``Aircraft.raw["avl"]["ignored_controls"]`` as ``surface.control``. ``COMPONENT``/``INDEX``, ``NOWAKE``, ``NOALBE``, ``NOLOAD``,
-  ``CLAF``, ``CDCL``, ``DESIGN`` and ``BODY`` blocks are read and ignored (the vortex lattice
-  here has no bodies and no profile-drag polar).
+  ``CDCL``, ``DESIGN`` and ``BODY`` blocks are read and ignored (the vortex lattice here has no
+  bodies and no profile-drag polar).
 - Spacing and counts as AVL defines them (:mod:`groundeffect.geometry.spacing`): Cspace and
   Sspace kept with sign and fractional blends; ``Nspan Sspace`` of the surface, else each
   SECTION's for its interval (``LiftingSurface.span_intervals``). The lattice takes AVL's rules

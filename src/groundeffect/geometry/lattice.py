@@ -10,8 +10,10 @@ frame parallel to the ground to x = +infinity.
 
 Mean surface: each section's chord line is rotated by its twist + the surface's incidence
 (nose up, about the section leading edge); chord, leading edge (x, z) and twist vary linearly in
-span between sections. Camber does not move the panels: the section camber-line slope (linear in
-span between sections, at the collocation chord fraction) tilts the panel normal, as AVL does.
+span between sections. Camber does not move the panels: the section camber-line slope
+(:meth:`CamberLine.slope` at the collocation chord fraction, blended between the two sections
+weighted by chord) tilts the panel normal, as AVL does; a section's ``claf`` (AVL's CLAF) moves
+its strips' control points as AVL's CSPACER does.
 Control surfaces likewise rotate the normals of the panels behind the hinge (the panels stay
 flat); :meth:`Lattice.deflected_corners` gives the deflected panel geometry for the ground check.
 
