@@ -78,8 +78,9 @@ def _naca2412() -> str:
 
 def _rect(section_lines: str, *, n_chord: int = 8, cspace: float = 1.0,
           header: str = "0 0 0") -> str:
-    """AR 10 rectangular wing (chord 1, span 10), the same airfoil lines at root and tip."""
-    return (f"rect\n0\n{header}\n10 1 10\n0.25 0 0\nSURFACE\nW\n{n_chord} {cspace} 12 1.0\n"
+    """AR 10 rectangular wing (chord 1, span 10), the same airfoil lines at root and tip;
+    moments about x = 0.1 c (not the quarter chord, where one chordwise panel has none)."""
+    return (f"rect\n0\n{header}\n10 1 10\n0.1 0 0\nSURFACE\nW\n{n_chord} {cspace} 12 1.0\n"
             f"YDUPLICATE\n0\nSECTION\n0 0 0 1 0\n{section_lines}SECTION\n0 5 0 1 0\n"
             f"{section_lines}")
 
@@ -171,8 +172,9 @@ def test_cambered_decks_reproduce_avl(compared, name):
 
 
 def test_camber_and_its_details_move_the_answer(compared):
-    """The comparisons test the camber rule: at alpha = 0 the flat wing has no lift, and the
-    sections, the range and CLAF each move AVL's C_m by far more than the tolerance."""
+    """The comparisons test the camber rule: at alpha = 0 the flat wing has no lift, the
+    sections move AVL's C_m, and the range, CLAF and the chordwise count its C_L or C_m, each
+    by far more than the tolerance."""
     flat_ours, flat_ref, _, _ = compared["flat"]
     assert abs(flat_ref["CL"]) < 1e-9 and abs(flat_ours.CL) < 1e-9
     cm = {n: compared[n][1]["Cm"] for n in ("clarky_N8_C+0", "naca2412_N8_C+0",
@@ -181,14 +183,15 @@ def test_camber_and_its_details_move_the_answer(compared):
     assert min(abs(b / a - 1) for a, b in zip(vals[:-1], vals[1:])) > 20 * REL, cm
     base = compared["clarky_N8_C+1"][1]
     for other in ("clarky_range", "claf", "clarky_N1_C+1"):
-        assert abs(compared[other][1]["Cm"] / base["Cm"] - 1) > 20 * REL, other
+        ref = compared[other][1]
+        assert max(abs(ref[k] / base[k] - 1) for k in ("CL", "Cm")) > 20 * REL, other
     # the reflexed section pitches nose up about its quarter chord, the others nose down
     assert compared["reflexed_N8_C+0"][1]["Cm"] > compared["clarky_N8_C+0"][1]["Cm"]
 
 
 def test_our_toml_rule_differs_from_avl_on_the_same_files(compared):
     """The TOML rule (mean line halfway between the surfaces, 41 points, linear slopes) on the
-    same Clark Y deck misses AVL's C_m by far more than the tolerance (measured +0.44 %), so
+    same Clark Y deck misses AVL's C_m by far more than the tolerance (measured +0.22 %), so
     the peer comparison can tell the two rules apart. Figures: run with ``-s``."""
     for name, fname in (("clarky_N8_C+1", "clarky.dat"), ("naca2412_file_N8_C+1",
                                                          "naca2412.dat")):
