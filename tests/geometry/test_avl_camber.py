@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from groundeffect.errors import GeometryError
+from groundeffect.errors import GeometryError, InputError
 from groundeffect.geometry.akima import akima
 from groundeffect.geometry.avl_camber import (AVL_CAMBER_POINTS, ContourSpline,
                                               _spline_slopes, avl_camber_from_contour,
@@ -169,3 +169,15 @@ def test_naca_table_is_the_analytic_slope_and_the_lattice_reads_it_by_akima():
     assert np.allclose(cam.slope(xq), akima(u, s, xq)[0])  # between them
     # the heights integrate the slope: max camber 4 % at 0.4
     assert cam.height(0.4) == pytest.approx(0.04, abs=2e-4)
+
+
+def test_camber_line_checks_its_slope_table():
+    from groundeffect.geometry.planform import CamberLine
+
+    x = np.array([0.0, 0.5, 1.0])
+    with pytest.raises(GeometryError, match="slope table x/c must increase strictly"):
+        CamberLine(x, 0 * x, "t", slope_table=(np.array([0.0, 0.7, 0.6, 1.0]), np.zeros(4)))
+    with pytest.raises(GeometryError, match="same length"):
+        CamberLine(x, 0 * x, "t", slope_table=(x, np.zeros(2)))
+    with pytest.raises(InputError, match="finite"):
+        CamberLine(x, 0 * x, "t", slope_table=(x, np.array([0.0, np.nan, 0.0])))

@@ -84,27 +84,25 @@ class CamberLine:
                                                               compare=False)
 
     def __post_init__(self) -> None:
-        x = np.asarray(self.x_over_c, dtype=float)
-        zc = np.asarray(self.z_over_c, dtype=float)
-        if x.ndim != 1 or x.shape != zc.shape or x.size < 2:
-            raise GeometryError(f"camber line {self.name!r}: x/c and z/c must be 1-D arrays of "
-                                "the same length >= 2")
-        require_finite(f"camber line {self.name!r}", np.concatenate([x, zc]))
-        if np.any(np.diff(x) <= 0) or abs(x[0]) > 1e-9 or abs(x[-1] - 1.0) > 1e-9:
-            raise GeometryError(f"camber line {self.name!r}: x/c must increase strictly from "
-                                "0 to 1")
+        x, zc = self._samples("x/c and z/c", self.x_over_c, self.z_over_c)
         object.__setattr__(self, "x_over_c", x)
         object.__setattr__(self, "z_over_c", zc)
         if self.slope_table is not None:
-            xs, dz = (np.asarray(a, dtype=float) for a in self.slope_table)
-            if xs.ndim != 1 or xs.shape != dz.shape or xs.size < 2:
-                raise GeometryError(f"camber line {self.name!r}: the slope table needs two 1-D "
-                                    "arrays of one length >= 2")
-            require_finite(f"camber line {self.name!r} slope table", np.concatenate([xs, dz]))
-            if np.any(np.diff(xs) <= 0) or abs(xs[0]) > 1e-9 or abs(xs[-1] - 1.0) > 1e-9:
-                raise GeometryError(f"camber line {self.name!r}: the slope table's x/c must "
-                                    "increase strictly from 0 to 1")
-            object.__setattr__(self, "slope_table", (xs, dz))
+            object.__setattr__(self, "slope_table",
+                               self._samples("slope table x/c and dz/dx", *self.slope_table))
+
+    def _samples(self, what: str, x, y) -> tuple[np.ndarray, np.ndarray]:
+        """(x, y) as float arrays, x ascending strictly from 0 to 1, else GeometryError."""
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        if x.ndim != 1 or x.shape != y.shape or x.size < 2:
+            raise GeometryError(f"camber line {self.name!r}: {what} must be 1-D arrays of "
+                                "the same length >= 2")
+        require_finite(f"camber line {self.name!r}", np.concatenate([x, y]))
+        if np.any(np.diff(x) <= 0) or abs(x[0]) > 1e-9 or abs(x[-1] - 1.0) > 1e-9:
+            raise GeometryError(f"camber line {self.name!r}: {what.split(' and ')[0]} must "
+                                "increase strictly from 0 to 1")
+        return x, y
 
     @classmethod
     def flat(cls) -> "CamberLine":
