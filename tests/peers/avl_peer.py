@@ -8,8 +8,9 @@ starts (the dynamic loader reads it once), and (2) the temporary folder itself m
 temporary folder makes optvl fail with "tmp directory collision"). Hence a child process with
 that environment, run in the deck's own folder (AVL opens AFILEs relative to it).
 
-``run_avl(cases)`` returns AVL's total forces for each ``(deck, alpha_deg)``; ``avl_skip_reason()``
-says why the peer cannot run here (None when it can).
+``run_avl(cases)`` returns AVL's total forces for each ``(deck, alpha_deg)``; ``solve_both(cases)``
+puts our lattice's solution of each deck beside them; ``avl_skip_reason()`` says why the peer
+cannot run here (None when it can).
 """
 
 from __future__ import annotations
@@ -84,3 +85,19 @@ def avl_skip_reason() -> str | None:
     except Exception as exc:  # the wheel cannot load here
         return f"optvl's AVL extension cannot load here ({str(exc).splitlines()[-1][:200]})"
     return None
+
+
+def solve_both(cases: dict) -> dict:
+    """{name: (our VLMSolution, AVL's forces, geometry, parse info)} for ``cases`` = {name:
+    (deck path, alpha [deg])}: AVL in one child process, ours at the deck's ground height."""
+    import math
+
+    from groundeffect.aero3d.solver import solve_vlm
+    from groundeffect.config.avl import parse_avl
+
+    out = {}
+    for (name, (deck, alpha)), ref in zip(cases.items(), run_avl(list(cases.values()))):
+        g, info = parse_avl(deck)
+        out[name] = (solve_vlm(g, alpha=math.radians(alpha), H=info["ground_height_m"]), ref, g,
+                     info)
+    return out

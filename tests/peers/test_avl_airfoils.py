@@ -19,7 +19,6 @@ Run: ``python -m pytest tests/peers/test_avl_airfoils.py -q``.
 from __future__ import annotations
 
 import dataclasses
-import math
 import re
 import shutil
 from pathlib import Path
@@ -27,10 +26,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from avl_peer import avl_skip_reason, run_avl
+from avl_peer import avl_skip_reason, solve_both
 
 from groundeffect.aero3d.solver import solve_vlm
-from groundeffect.config.avl import parse_avl
 from groundeffect.config.geometry import camber_from_airfoil
 from groundeffect.geometry.airfoil import naca_airfoil
 from groundeffect.geometry.naca import naca_thickness
@@ -149,14 +147,9 @@ def _cases(tmp: Path) -> dict[str, tuple[Path, float]]:
 
 @pytest.fixture(scope="module")
 def compared(tmp_path_factory):
-    cases = _cases(tmp_path_factory.mktemp("avl_airfoils"))
-    avl = run_avl(list(cases.values()))
-    out = {}
-    for (name, (deck, alpha)), ref in zip(cases.items(), avl):
-        g, info = parse_avl(deck)
-        ours = solve_vlm(g, alpha=math.radians(alpha), H=info["ground_height_m"])
-        out[name] = (ours, ref, g, deck)
-    return out
+    folder = tmp_path_factory.mktemp("avl_airfoils")
+    return {name: (ours, ref, g, folder / f"{name}.avl")
+            for name, (ours, ref, g, _) in solve_both(_cases(folder)).items()}
 
 
 NAMES = ([f"{af}_N{n}_C{cs:+g}" for af in AIRFOILS for n, cs in CHORDWISE]
