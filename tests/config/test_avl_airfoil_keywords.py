@@ -81,3 +81,18 @@ def test_claf_before_a_section_is_refused(tmp_path):
                  "SECTION\n0 0 0 1 0\nSECTION\n0 5 0 1 0\n")
     with pytest.raises(ConfigError, match="CLAF before the first SECTION"):
         parse_avl(p)
+
+
+def test_lednicer_afile_reads_as_its_selig_twin(tmp_path):
+    """A Lednicer file (upper and lower surfaces from the leading edge, after a count line) is
+    read by the package's reader and gives the Selig file's slopes (AVL itself would read the
+    count line as a point; docs/vlm_solver.md)."""
+    pts = [c for c in (EXAMPLES / "clarky.dat").read_text().splitlines()[1:] if c.strip()]
+    k = min(range(len(pts)), key=lambda i: float(pts[i].split()[0]))
+    up, lo = pts[:k + 1][::-1], pts[k:]
+    (tmp_path / "led.dat").write_text(f"CLARK Y\n{len(up)}. {len(lo)}.\n\n" + "\n".join(up)
+                                      + "\n\n" + "\n".join(lo) + "\n")
+    g1, _ = parse_avl(_deck(tmp_path, "AFILE\nclarky.dat\n"))
+    g2, _ = parse_avl(_deck(tmp_path, "AFILE\nled.dat\n"))
+    a, b = (g.wing.sections[0].camber.slope_table[1] for g in (g1, g2))
+    assert np.allclose(a, b, atol=1e-12)

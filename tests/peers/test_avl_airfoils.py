@@ -11,7 +11,9 @@ acting on another component a core; ours have none).
 The sections: the glider's Clark Y file as written, NACA 2412 as a coordinate file and as the
 NACA keyword, a reflexed section and a cusped one (coordinates written here), at several
 chordwise counts and Cspace values; a tapered wing blending two different files between its
-sections; an X1 X2 range; inline AIRFOIL coordinates; CLAF factors.
+sections; an X1 X2 range; inline AIRFOIL coordinates; a file repeating its leading-edge point
+(AVL splits its spline there, our reader drops the copy: measured 1e-5 in C_L, 2e-5 in C_m);
+CLAF factors. Lednicer files are not compared: AVL reads their count line as a point.
 
 Run: ``python -m pytest tests/peers/test_avl_airfoils.py -q``.
 """
@@ -136,6 +138,11 @@ def _cases(tmp: Path) -> dict[str, tuple[Path, float]]:
     put("naca_range", _rect("NACA 0.0 0.8\n4412\n"))
     coords = (EXAMPLES / "clarky.dat").read_text().splitlines()[1:]
     put("clarky_inline", _rect("AIRFOIL\n" + "\n".join(coords) + "\n"))
+    # the leading-edge point repeated: AVL makes a corner of it, our reader drops the copy
+    pts = [c for c in coords if c.strip()]
+    k = min(range(len(pts)), key=lambda i: float(pts[i].split()[0]))
+    (tmp / "clarky_repeated.dat").write_text("CLARK Y\n" + "\n".join(pts[:k + 1] + pts[k:]))
+    put("clarky_repeated_le", _rect("AFILE\nclarky_repeated.dat\n"))
     put("claf", _rect("AFILE\nclarky.dat\nCLAF\n1.15\n").replace(
         "SECTION\n0 5 0 1 0\nAFILE\nclarky.dat\nCLAF\n1.15\n",
         "SECTION\n0 5 0 1 0\nAFILE\nclarky.dat\nCLAF\n0.85\n"))
@@ -153,8 +160,8 @@ def compared(tmp_path_factory):
 
 
 NAMES = ([f"{af}_N{n}_C{cs:+g}" for af in AIRFOILS for n, cs in CHORDWISE]
-         + ["clarky_ground", "clarky_range", "naca_range", "clarky_inline", "claf", "tapered",
-            "glider"])
+         + ["clarky_ground", "clarky_range", "naca_range", "clarky_inline", "clarky_repeated_le",
+            "claf", "tapered", "glider"])
 
 
 @pytest.mark.parametrize("name", NAMES)
