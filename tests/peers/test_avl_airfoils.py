@@ -189,22 +189,27 @@ def test_camber_and_its_details_move_the_answer(compared):
     assert compared["reflexed_N8_C+0"][1]["Cm"] > compared["clarky_N8_C+0"][1]["Cm"]
 
 
+def _toml_rule(g):
+    """The geometry with every AFILE section's camber by our TOML rule instead of AVL's."""
+    def sec(s):
+        if not s.camber.name.endswith(".dat"):
+            return s
+        return dataclasses.replace(s, camber=camber_from_airfoil(s.camber.name))
+    return dataclasses.replace(g, surfaces=tuple(
+        dataclasses.replace(w, sections=tuple(sec(s) for s in w.sections)) for w in g.surfaces))
+
+
 def test_our_toml_rule_differs_from_avl_on_the_same_files(compared):
     """The TOML rule (mean line halfway between the surfaces, 41 points, linear slopes) on the
     same Clark Y deck misses AVL's C_m by far more than the tolerance (measured +0.22 %), so
     the peer comparison can tell the two rules apart. Figures: run with ``-s``."""
-    for name, fname in (("clarky_N8_C+1", "clarky.dat"), ("naca2412_file_N8_C+1",
-                                                         "naca2412.dat")):
-        _, ref, g, deck = compared[name]
-        cam = camber_from_airfoil(str(deck.parent / fname))
-        wing = g.wing
-        toml = dataclasses.replace(wing, sections=tuple(dataclasses.replace(s, camber=cam)
-                                                        for s in wing.sections))
-        sol = solve_vlm(dataclasses.replace(g, surfaces=(toml,)), alpha=0.0, H=None)
+    for name in ("clarky_N8_C+1", "naca2412_file_N8_C+1", "glider"):
+        _, ref, g, _ = compared[name]
+        sol = solve_vlm(_toml_rule(g), alpha=0.0, H=None)
         print(f"TOML rule on {name}: C_L {sol.CL / ref['CL'] - 1:+.2e}, "
               f"C_m {sol.Cm / ref['Cm'] - 1:+.2e} against AVL")
-        if name.startswith("clarky"):
-            assert abs(sol.Cm / ref["Cm"] - 1) > 4 * REL, (sol.Cm, ref["Cm"])
+        if name != "naca2412_file_N8_C+1":
+            assert abs(sol.Cm / ref["Cm"] - 1) > 4 * REL, (name, sol.Cm, ref["Cm"])
 
 
 def test_ground_deck_is_in_ground_effect(compared):
