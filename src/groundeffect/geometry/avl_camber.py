@@ -45,25 +45,28 @@ _NEWTON_TOL = 1e-5
 
 def _spline_slopes(s: np.ndarray, f: np.ndarray) -> np.ndarray:
     """df/ds at the knots of the C2 cubic spline through (s, f) whose end intervals are
-    parabolas (zero third derivative at both ends). Shapes (n,), n >= 2."""
-    from scipy.linalg import solve_banded  # here, so that loading a geometry needs no scipy
-
+    parabolas (zero third derivative at both ends). Shapes (n,), n >= 2. The tridiagonal
+    system is solved by elimination without pivoting, as AVL's TRISOL does (here in numpy, so
+    that reading a deck needs no scipy)."""
     n = s.size
     if n == 2:
         return np.full(2, (f[1] - f[0]) / (s[1] - s[0]))
-    ab = np.zeros((3, n))  # rows: super, main, sub diagonal
-    rhs = np.zeros(n)
+    sub, main, sup, rhs = np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(n)
     dm, dp = s[1:-1] - s[:-2], s[2:] - s[1:-1]
-    ab[0, 2:] = dm                 # coefficient of f'(i+1) in row i
-    ab[1, 1:-1] = 2.0 * (dm + dp)
-    ab[2, :-2] = dp                # coefficient of f'(i-1) in row i
+    sub[1:-1], main[1:-1], sup[1:-1] = dp, 2.0 * (dm + dp), dm
     rhs[1:-1] = 3.0 * ((f[2:] - f[1:-1]) * dm / dp + (f[1:-1] - f[:-2]) * dp / dm)
     # zero third derivative on the end intervals: f'(0) + f'(1) = 2 (f1 - f0) / (s1 - s0)
-    ab[1, 0], ab[0, 1] = 1.0, 1.0
-    rhs[0] = 2.0 * (f[1] - f[0]) / (s[1] - s[0])
-    ab[1, -1], ab[2, -2] = 1.0, 1.0
-    rhs[-1] = 2.0 * (f[-1] - f[-2]) / (s[-1] - s[-2])
-    return solve_banded((1, 1), ab, rhs)
+    main[0], sup[0], rhs[0] = 1.0, 1.0, 2.0 * (f[1] - f[0]) / (s[1] - s[0])
+    sub[-1], main[-1], rhs[-1] = 1.0, 1.0, 2.0 * (f[-1] - f[-2]) / (s[-1] - s[-2])
+    c, d = np.zeros(n), np.zeros(n)
+    c[0], d[0] = sup[0] / main[0], rhs[0] / main[0]
+    for k in range(1, n):
+        den = main[k] - sub[k] * c[k - 1]
+        c[k] = sup[k] / den
+        d[k] = (rhs[k] - sub[k] * d[k - 1]) / den
+    for k in range(n - 2, -1, -1):
+        d[k] -= c[k] * d[k + 1]
+    return d
 
 
 class ContourSpline:
