@@ -6,7 +6,7 @@ otherwise), in free air at alpha = 2 deg and in ground effect (iZsym = 1) at alp
 Variants made here: spacing parameters on the rectangular wing, a ground plane put into a
 free-air deck (``_header``), all surfaces put into one component (``_one_component``, to show
 that the inter-component core matters), the endplates in a component of their own, and the
-glider with flat sections (its AFILE camber is compared elsewhere).
+glider with flat sections (its AFILE camber: test_avl_airfoils.py).
 """
 
 from __future__ import annotations

@@ -2,18 +2,17 @@
 
 Our lattice reads a ``.avl`` deck's airfoils by AVL's rule (geometry/avl_camber.py), so on the
 same deck the two codes agree to the mesh tolerance: measured 5.7e-9 in C_L and C_m on every
-deck here (the rule's own tests against analytic mean lines are in
-tests/geometry/test_avl_camber.py). Compared at alpha = 0 in free air (on a cambered wing
-AVL's body-axis trailing legs differ from ours at O(alpha); see test_vlm_vs_avl.py) and, on a
-planar deck, in ground effect (iZsym = 1). Surfaces share one COMPONENT (AVL gives a vortex
-acting on another component a core; ours have none).
+deck here, at alpha = 0 and 2 deg in free air (AVL's body-axis trailing legs and component
+core, trailing_legs="body") and on a planar deck in ground effect (iZsym = 1) at alpha = 0.
+The rule's own tests against analytic mean lines are in tests/geometry/test_avl_camber.py.
 
 The sections: the glider's Clark Y file as written, NACA 2412 as a coordinate file and as the
 NACA keyword, a reflexed section and a cusped one (coordinates written here), at several
 chordwise counts and Cspace values; a tapered wing blending two different files between its
 sections; an X1 X2 range; inline AIRFOIL coordinates; a file repeating its leading-edge point
 (AVL splits its spline there, our reader drops the copy: measured 1e-5 in C_L, 2e-5 in C_m);
-CLAF factors. Lednicer files are not compared: AVL reads their count line as a point.
+CLAF factors; the glider as written (its components) and in one component. Lednicer files are
+not compared: AVL reads their count line as a point.
 
 Run: ``python -m pytest tests/peers/test_avl_airfoils.py -q``.
 """
@@ -28,6 +27,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from avl_cases import _one_component
 from avl_peer import avl_skip_reason, solve_both
 
 from groundeffect.aero3d.solver import solve_vlm
@@ -85,11 +85,6 @@ def _rect(section_lines: str, *, n_chord: int = 8, cspace: float = 1.0,
             f"{section_lines}")
 
 
-def _one_component(text: str) -> str:
-    return re.sub(r"^(SURFACE\s*\n[^\n]*\n(?:#[^\n]*\n)*[^\n]*\n)", r"\1COMPONENT\n1\n", text,
-                  flags=re.M)
-
-
 AIRFOILS = {"clarky": "AFILE\nclarky.dat\n", "naca2412_file": "AFILE\nnaca2412.dat\n",
             "naca2412": "NACA\n2412\n", "reflexed": "AFILE\nreflexed.dat\n",
             "cusped": "AFILE\ncusped.dat\n"}
@@ -124,16 +119,19 @@ def _cases(tmp: Path) -> dict[str, tuple[Path, float]]:
     (tmp / "cusped.dat").write_text(_cusped())
     cases = {}
 
-    def put(name, text, alpha=0.0):
+    def put(name, text, free_air=True):
+        """The deck at alpha = 0 (``name``) and, in free air, at 2 deg (``name@2``)."""
         p = tmp / f"{name}.avl"
         p.write_text(text)
-        cases[name] = (p, alpha)
+        cases[name] = (p, 0.0)
+        if free_air:
+            cases[f"{name}@2"] = (p, 2.0)
 
     for af, lines in AIRFOILS.items():
         for n, cs in CHORDWISE:
             put(f"{af}_N{n}_C{cs:+g}", _rect(lines, n_chord=n, cspace=cs))
     put("flat", _rect(""))
-    put("clarky_ground", _rect(AIRFOILS["clarky"], header="0 1 -0.3"))
+    put("clarky_ground", _rect(AIRFOILS["clarky"], header="0 1 -0.3"), free_air=False)
     put("clarky_range", _rect("AFILE 0.1 0.9\nclarky.dat\n"))
     put("naca_range", _rect("NACA 0.0 0.8\n4412\n"))
     coords = (EXAMPLES / "clarky.dat").read_text().splitlines()[1:]
@@ -147,8 +145,9 @@ def _cases(tmp: Path) -> dict[str, tuple[Path, float]]:
         "SECTION\n0 5 0 1 0\nAFILE\nclarky.dat\nCLAF\n1.15\n",
         "SECTION\n0 5 0 1 0\nAFILE\nclarky.dat\nCLAF\n0.85\n"))
     put("tapered", TAPERED)
-    glider = _one_component((EXAMPLES / "glider.avl").read_text())
+    glider = (EXAMPLES / "glider.avl").read_text()
     put("glider", glider)
+    put("glider_one_component", _one_component(glider))
     return cases
 
 
@@ -160,8 +159,9 @@ def compared(tmp_path_factory):
 
 
 NAMES = ([f"{af}_N{n}_C{cs:+g}" for af in AIRFOILS for n, cs in CHORDWISE]
-         + ["clarky_ground", "clarky_range", "naca_range", "clarky_inline", "clarky_repeated_le",
-            "claf", "tapered", "glider"])
+         + ["clarky_range", "naca_range", "clarky_inline", "clarky_repeated_le", "claf",
+            "tapered", "glider", "glider_one_component"])
+NAMES = NAMES + [f"{n}@2" for n in NAMES] + ["clarky_ground"]
 
 
 @pytest.mark.parametrize("name", NAMES)

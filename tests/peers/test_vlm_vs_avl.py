@@ -2,21 +2,22 @@
 
 Both codes build the same mesh from a deck (AVL's SPACER/CSPACER rules, Ainc tilting the
 normals, the control panels keeping their spacing) and, for ``.avl`` decks, solve the same
-model: trailing legs along the body x axis in free air (``trailing_legs="avl"``) and AVL's
+model: trailing legs along the body x axis (``trailing_legs="body"``) and AVL's
 Leishman core between COMPONENTs (``component_core``, VRCOREW = 2 strip widths, on the AIC and
 at the force points). The decks (tests/peers/avl_cases.py) are compared as written, each
 SURFACE its own component unless the deck says otherwise: free air at alpha = 2 deg, ground
 effect (iZsym = 1) at alpha = 0. Measured (``PYTHONPATH=src python tools/avl_parity.py``):
 C_L and C_m agree to 5.8e-9 on every deck, the whole difference being AVL's 1/(4 pi) =
-0.079577472 (5.7e-9 above the exact value). The test asserts the issue's 0.05 %.
+0.079577472 (5.7e-9 above the exact value). The near-field (Kutta-Joukowski) drag equals
+AVL's CDi to the same 5.7e-9. The tests assert the issue's 0.05 %.
 
 Where the models still differ (not compared here):
 - ground effect at alpha != 0: AVL tilts the freestream and keeps the images reflected about
-  a body-axes plane (the ground condition fails at O(alpha)); here the geometry rotates, the
-  ground condition holds and the legs leave the trailing edge parallel to the ground;
-- AFILE camber: AVL splines the airfoil's mean line its own way (the ``afile`` work); the
-  glider is compared with flat sections (its dihedral, Ainc, SCALE/TRANSLATE, fin and T-tail,
-  components as written, kept).
+  a body-axes plane (the ground condition on the horizontal ground fails at O(alpha)); here
+  the geometry rotates above a horizontal ground and the ground condition holds;
+- (AFILE camber is AVL's rule too; the cambered decks and the glider with its AFILE are
+  compared in test_avl_airfoils.py. Here the glider has flat sections: its dihedral, Ainc,
+  SCALE/TRANSLATE, fin and T-tail, components as written, kept.)
 
 With our TOML model instead (legs along the freestream, no core) the same decks differ by
 +1.7e-4 (flat), +8.4e-4 (cambered, cranked_sections.avl) in C_L at 2 deg, and on
@@ -73,6 +74,17 @@ def test_lattice_reproduces_avl_on_the_same_deck(compared, name):
     ours, ref, _ = compared[name]
     assert ours.CL == pytest.approx(ref["CL"], rel=REL), (name, ours.CL, ref["CL"])
     assert ours.Cm == pytest.approx(ref["Cm"], rel=REL), (name, ours.Cm, ref["Cm"])
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_near_field_drag_is_avls(compared, name):
+    """The forces on the bound vortices are AVL's in every component: the near-field
+    (Kutta-Joukowski) drag is AVL's CDi (its near-field induced drag) to the same 0.05 %
+    (measured 5.7e-9). The Trefftz-plane drag is not compared: AVL takes each strip's
+    normal velocity at its control-point station, we at its trailing-edge midpoint
+    (docs/vlm_solver.md)."""
+    ours, ref, _ = compared[name]
+    assert ours.CD_near_field == pytest.approx(ref["CDi"], rel=REL)
 
 
 def test_ground_decks_are_solved_in_ground_effect(compared):
@@ -145,7 +157,7 @@ def test_the_trailing_leg_convention_matters(compared, name):
     """At alpha = 2 deg our freestream legs (the TOML model) would miss AVL by more than the
     tolerance on these decks; AVL's convention (the .avl default) reproduces it."""
     ours, ref, info = compared[name]
-    assert info["geometry"].trailing_legs == "avl" and ours.alpha > 0.03
+    assert info["geometry"].trailing_legs == "body" and ours.alpha > 0.03
     other = solve_vlm(dataclasses.replace(info["geometry"], trailing_legs="freestream"),
                       alpha=ours.alpha, H=info["ground_height_m"])
     miss = max(abs(other.CL / ref["CL"] - 1.0), abs(other.Cm / ref["Cm"] - 1.0))
