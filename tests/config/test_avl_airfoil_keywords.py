@@ -63,6 +63,8 @@ def test_claf_is_read_per_section(tmp_path):
 @pytest.mark.parametrize("root,match", [
     ("AFILE 0.9 0.2\nclarky.dat\n", r"line 13: 0.9 0.2 after AFILE: give 0 <= X1 < X2 <= 1"),
     ("NACA 0.5 0.5\n2412\n", r"0.5 0.5 after NACA"),
+    ("AFILE 0.1 nan\nclarky.dat\n", r"line 13: AFILE X2"),
+    ("AIRFOIL 0 1e400\n1 0\n0 0\n1 0\n", r"line 13: AIRFOIL X2"),
     ("CLAF\n2.5\n", r"line 14: CLAF 2.5 must be in \(0, 2\)"),
     ("CLAF\n0\n", r"CLAF 0 must be in \(0, 2\)"),
     ("NACA\n2012\n", r"NACA 2012: a cambered section needs the second digit"),

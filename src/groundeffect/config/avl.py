@@ -159,18 +159,19 @@ def _keyword(line: str) -> str | None:
     return word if word in _KEYWORDS else None
 
 
-def _airfoil_range(path, lineno: int, line: str) -> tuple[float, float]:
+def _airfoil_range(lines: _Lines, lineno: int, line: str) -> tuple[float, float]:
     """AVL's optional ``X1 X2`` after NACA / AIRFOIL / AFILE: the chord range of the airfoil
     the section uses (clipped to 0 .. 1, as AVL; 0 .. 1 when absent)."""
     tokens = line.replace(",", " ").split()[1:]
     if len(tokens) < 2 or not all(is_number(t) for t in tokens[:2]):
         return 0.0, 1.0
-    x1 = max(0.0, float(tokens[0]))
-    x2 = min(1.0, float(tokens[1]))
+    kw = line.split()[0]
+    x1 = max(0.0, lines.number(lineno, f"{kw} X1", tokens[0]))
+    x2 = min(1.0, lines.number(lineno, f"{kw} X2", tokens[1]))
     if not x1 < x2:
-        raise ConfigError(f"{show_path(path)}: line {lineno}: {tokens[0]} {tokens[1]} after "
-                          f"{line.split()[0]}: give 0 <= X1 < X2 <= 1 (the part of the airfoil "
-                          "the section uses)")
+        raise ConfigError(f"{show_path(lines.path)}: line {lineno}: {tokens[0]} {tokens[1]} "
+                          f"after {kw}: give 0 <= X1 < X2 <= 1 (the part of the airfoil the "
+                          "section uses)")
     return x1, x2
 
 
@@ -252,7 +253,7 @@ def _parse_surface(lines: _Lines, base_dir: Path, iysym: bool) -> dict:
                                   f"first SECTION of surface {excerpt(name)}; put it after a "
                                   "SECTION")
             if kw in ("NACA", "AFIL", "AIRF"):
-                x_range = _airfoil_range(lines.path, lineno, line)
+                x_range = _airfoil_range(lines, lineno, line)
             if kw == "NACA":
                 ln, digits = lines.next("NACA digits")
                 d = digits.split()[0]
