@@ -181,3 +181,15 @@ def test_camber_line_checks_its_slope_table():
         CamberLine(x, 0 * x, "t", slope_table=(x, np.zeros(2)))
     with pytest.raises(InputError, match="finite"):
         CamberLine(x, 0 * x, "t", slope_table=(x, np.array([0.0, np.nan, 0.0])))
+
+
+def test_slope_table_is_part_of_the_repr():
+    """The derivative cache keys a geometry by its repr: two camber lines with one mean line
+    but different slope tables must not share a key."""
+    from groundeffect.geometry.planform import CamberLine
+
+    x = np.array([0.0, 0.5, 1.0])
+    a = CamberLine(x, 0 * x, "t", slope_table=(x, np.zeros(3)))
+    b = CamberLine(x, 0 * x, "t", slope_table=(x, np.array([0.0, 0.1, 0.0])))
+    with np.printoptions(precision=17, floatmode="unique"):
+        assert repr(a) != repr(b)

@@ -92,8 +92,8 @@ class CamberLine:
     x_over_c: np.ndarray
     z_over_c: np.ndarray
     name: str = "flat"
-    slope_table: tuple[np.ndarray, np.ndarray] | None = field(default=None, repr=False,
-                                                              compare=False)
+    # in the repr: the derivative cache keys a geometry by its repr
+    slope_table: tuple[np.ndarray, np.ndarray] | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
         x, zc = self._samples("x/c and z/c", self.x_over_c, self.z_over_c)
