@@ -193,3 +193,24 @@ def test_slope_table_is_part_of_the_repr():
     b = CamberLine(x, 0 * x, "t", slope_table=(x, np.array([0.0, 0.1, 0.0])))
     with np.printoptions(precision=17, floatmode="unique"):
         assert repr(a) != repr(b)
+
+
+def test_scrambled_contours_give_finite_slopes_or_a_geometry_error():
+    """Points in any order (not an airfoil) either give a finite slope table or GeometryError:
+    never a ZeroDivisionError, a NaN or a warning."""
+    import warnings
+
+    rng = np.random.default_rng(0)
+    errors = 0
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for _ in range(200):
+            n = int(rng.integers(5, 30))
+            x, z = rng.uniform(-1.0, 2.0, n), rng.uniform(-1.0, 1.0, n)
+            try:
+                cam = avl_camber_from_contour(x, z, name="scrambled")
+            except GeometryError:
+                errors += 1
+                continue
+            assert np.all(np.isfinite(cam.slope_table[1]))
+    assert 0 < errors < 200

@@ -126,8 +126,10 @@ class ContourSpline:
         s_le = s0 = float(s[k])
         span = s[-1] - s[0]
         for _ in range(20):
-            step = (-self.derivative(s_le, x, self.xp)
-                    / self.second_derivative(s_le, x, self.xp))
+            curvature = self.second_derivative(s_le, x, self.xp)
+            if not (np.isfinite(curvature) and curvature != 0.0):
+                break
+            step = -self.derivative(s_le, x, self.xp) / curvature
             s_le += step
             if abs(step) / span < _NEWTON_TOL:
                 return s_le
@@ -137,8 +139,10 @@ class ContourSpline:
         """s where x(s) = ``x_target``, by Newton from ``s_guess`` (the branch it starts on)."""
         ss, span = s_guess, self.s[-1] - self.s[0]
         for _ in range(10):
-            step = -((self.value(ss, self.x, self.xp) - x_target)
-                     / self.derivative(ss, self.x, self.xp))
+            slope = self.derivative(ss, self.x, self.xp)
+            if not (np.isfinite(slope) and slope != 0.0):
+                break
+            step = -(self.value(ss, self.x, self.xp) - x_target) / slope
             ss += step
             if abs(step / span) < _NEWTON_TOL:
                 break
@@ -169,6 +173,10 @@ def avl_mean_line(x, z, n: int = AVL_CAMBER_POINTS) -> tuple[np.ndarray, np.ndar
         su = sp.s_at_x(su, xc[k])
         sl = sp.s_at_x(sl, xc[k])
         zc[k] = 0.5 * (sp.value(su, sp.z, sp.zp) + sp.value(sl, sp.z, sp.zp))
+    if not np.all(np.isfinite(zc)):
+        raise GeometryError("no mean line found on the airfoil contour (its surfaces could not "
+                            "be followed from the leading edge to the trailing edge); give the "
+                            "contour from the trailing edge round to the trailing edge")
     return xc, zc
 
 
