@@ -96,6 +96,8 @@ def test_naca_coordinates_give_the_analytic_mean_line_slope(m, p):
     _, exact = naca4_camber(u, m, p)
     err = np.abs(slope - exact) / np.max(np.abs(exact))
     far = (np.abs(u - p) > 0.06) & (u > 0.04) & (u < 0.96)
+    print(f"NACA m={m} p={p}: slope error / max slope {err[far].max():.1e} away from p and "
+          f"the ends, {err.max():.1e} everywhere")
     assert u.size == AVL_CAMBER_POINTS
     assert err.max() < 1.2e-2
     assert err[far].max() < 1.5e-3
@@ -112,6 +114,8 @@ def test_mean_line_converges_to_the_analytic_one_as_its_points_increase():
         xm, zm = avl_mean_line(x, z, n)
         _, slope = akima(xm, zm, u)
         errs.append(np.max(np.abs(slope - naca4_camber(u, 0.02, 0.4)[1])[far]))
+    print("slope error with 25, 50, 100, 200 mean-line points: "
+          + ", ".join(f"{e:.1e}" for e in errs))
     assert all(e1 < e0 / 3.0 for e0, e1 in zip(errs[:-1], errs[1:])), errs
 
 

@@ -141,6 +141,11 @@ def _cases(tmp: Path) -> dict[str, tuple[Path, float]]:
     k = min(range(len(pts)), key=lambda i: float(pts[i].split()[0]))
     (tmp / "clarky_repeated.dat").write_text("CLARK Y\n" + "\n".join(pts[:k + 1] + pts[k:]))
     put("clarky_repeated_le", _rect("AFILE\nclarky_repeated.dat\n"))
+    # the same Clark Y as a Lednicer file (a count line, then each surface from the nose)
+    up, lo = pts[:k + 1][::-1], pts[k:]
+    (tmp / "clarky_lednicer.dat").write_text(f"CLARK Y\n{len(up)}. {len(lo)}.\n\n"
+                                             + "\n".join(up) + "\n\n" + "\n".join(lo) + "\n")
+    put("clarky_lednicer", _rect("AFILE\nclarky_lednicer.dat\n"), free_air=False)
     put("claf", _rect("AFILE\nclarky.dat\nCLAF\n1.15\n").replace(
         "SECTION\n0 5 0 1 0\nAFILE\nclarky.dat\nCLAF\n1.15\n",
         "SECTION\n0 5 0 1 0\nAFILE\nclarky.dat\nCLAF\n0.85\n"))
@@ -216,3 +221,16 @@ def test_ground_deck_is_in_ground_effect(compared):
     g_ours, g_ref, _, _ = compared["clarky_ground"]
     f_ours, f_ref, _, _ = compared["clarky_N8_C+1"]
     assert g_ref["CL"] / f_ref["CL"] - 1 > 0.1 and g_ours.CL / f_ours.CL - 1 > 0.1
+
+
+def test_lednicer_file_is_read_as_meant_where_avl_misreads_it(compared):
+    """A Lednicer AFILE: we read it as its Selig twin (the same C_L and C_m to 1e-12); AVL
+    takes its count line for a coordinate and gets another section (measured C_L -0.136
+    against +0.292). Not an agreement test: the reason the rule reads files our way."""
+    ours, ref, _, _ = compared["clarky_lednicer"]
+    selig, selig_ref, _, _ = compared["clarky_N8_C+1"]
+    assert ours.CL == pytest.approx(selig.CL, rel=1e-12)
+    assert ours.Cm == pytest.approx(selig.Cm, rel=1e-12)
+    print(f"Lednicer Clark Y: AVL C_L {ref['CL']:+.4f}, ours {ours.CL:+.4f} "
+          f"(Selig file: AVL {selig_ref['CL']:+.4f})")
+    assert abs(ref["CL"] / selig_ref["CL"] - 1) > 0.1
