@@ -2,7 +2,7 @@
 
 Both codes build the same mesh from a deck (AVL's SPACER/CSPACER rules, Ainc tilting the
 normals, the control panels keeping their spacing) and, for ``.avl`` decks, solve the same
-model: trailing legs along the body x axis (``trailing_legs="body"``) and AVL's
+model: trailing legs along the body x axis in free air (``trailing_legs="avl"``) and AVL's
 Leishman core between COMPONENTs (``component_core``, VRCOREW = 2 strip widths, on the AIC and
 at the force points). The decks (tests/peers/avl_cases.py) are compared as written, each
 SURFACE its own component unless the deck says otherwise: free air at alpha = 2 deg, ground
@@ -14,7 +14,8 @@ AVL's CDi to the same 5.7e-9. The tests assert the issue's 0.05 %.
 Where the models still differ (not compared here):
 - ground effect at alpha != 0: AVL tilts the freestream and keeps the images reflected about
   a body-axes plane (the ground condition on the horizontal ground fails at O(alpha)); here
-  the geometry rotates above a horizontal ground and the ground condition holds;
+  the geometry rotates above a horizontal ground, the ground condition holds and the legs
+  leave the trailing edge parallel to the ground (docs/vlm_solver.md says why);
 - (AFILE camber is AVL's rule too; the cambered decks and the glider with its AFILE are
   compared in test_avl_airfoils.py. Here the glider has flat sections: its dihedral, Ainc,
   SCALE/TRANSLATE, fin and T-tail, components as written, kept.)
@@ -64,6 +65,7 @@ NAMES = [spacing_name(s, c) for s, c in SPACINGS] + [
     "tip_to_root", "cranked", "cranked_alpha0", "cranked_ground", "rect_incidence_ground",
     "wing_high_tail", "wing_high_tail_one_component", "paper_aircraft",
     "paper_aircraft_one_component", "paper_aircraft_free", "paper_aircraft_free_one_component",
+    "paper_aircraft_free_core_chord",
     "glider_flat", "endplates", "endplates_components", "endplates_alpha0", "endplates_ground",
     "endplates_components_ground", "endplates_off", "twin_fins", "twin_fins_components",
     "twin_fins_ground"]
@@ -135,6 +137,16 @@ def test_every_case_is_compared(compared):
     assert sorted(NAMES) == sorted(compared)
 
 
+def test_a_core_line_is_read_and_matters(compared):
+    """CORE 0.3 1.0 (a core of 0.3 strip chords, larger than 1 strip width here) moves C_m by
+    far more than the tolerance from AVL's default core, in AVL and in ours alike."""
+    ours, ref, info = compared["paper_aircraft_free_core_chord"]
+    base, ref0, _ = compared["paper_aircraft_free"]
+    assert info["geometry"].component_core == (0.3, 1.0)
+    assert abs(ref["Cm"] / ref0["Cm"] - 1.0) > 20 * REL
+    assert ours.Cm / base.Cm - 1.0 == pytest.approx(ref["Cm"] / ref0["Cm"] - 1.0, rel=1e-3)
+
+
 @pytest.mark.parametrize("written,one", [("paper_aircraft", "paper_aircraft_one_component"),
                                          ("paper_aircraft_free",
                                           "paper_aircraft_free_one_component"),
@@ -157,7 +169,7 @@ def test_the_trailing_leg_convention_matters(compared, name):
     """At alpha = 2 deg our freestream legs (the TOML model) would miss AVL by more than the
     tolerance on these decks; AVL's convention (the .avl default) reproduces it."""
     ours, ref, info = compared[name]
-    assert info["geometry"].trailing_legs == "body" and ours.alpha > 0.03
+    assert info["geometry"].trailing_legs == "avl" and ours.alpha > 0.03
     other = solve_vlm(dataclasses.replace(info["geometry"], trailing_legs="freestream"),
                       alpha=ours.alpha, H=info["ground_height_m"])
     miss = max(abs(other.CL / ref["CL"] - 1.0), abs(other.Cm / ref["Cm"] - 1.0))

@@ -227,7 +227,8 @@ def assemble_vlm(geometry: AircraftGeometry, *, alpha: float, H: float | None,
     discrete wake; a surface's own wake keeps a vanishing core. 0 (default): none.
     ``trailing_legs`` (None: ``geometry.trailing_legs``): ``"freestream"`` legs leave the
     trailing edge parallel to the freestream and the ground; ``"body"`` along the body x axis
-    (AVL's; their ground images are reflected with them). ``geometry.component_core`` (AVL's core between components,
+    (AVL's; their ground images are reflected with them); ``"avl"``: body in free air,
+    freestream in ground effect. ``geometry.component_core`` (AVL's core between components,
     on every segment of a horseshoe, in the AIC and at the force points alike) excludes
     ``wake_core``."""
     if not np.isfinite(wake_core) or wake_core < 0.0:
@@ -236,6 +237,8 @@ def assemble_vlm(geometry: AircraftGeometry, *, alpha: float, H: float | None,
     legs = geometry.trailing_legs if trailing_legs is None else trailing_legs
     if legs not in TRAILING_LEGS:
         raise InputError(f"trailing_legs {legs!r} unknown; use {' or '.join(TRAILING_LEGS)}")
+    if legs == "avl":
+        legs = "body" if H is None else "freestream"
     if lattice is None:
         lattice = build_lattice(geometry, use_symmetry=use_symmetry)
     defl = lattice.deflection_vector(control_deflections)
@@ -274,12 +277,11 @@ def vortex_core_radii(geometry: AircraftGeometry, lattice: Lattice) -> np.ndarra
     w = np.hypot(lattice.b[:, 1] - lattice.a[:, 1], lattice.b[:, 2] - lattice.a[:, 2])
     chord = np.zeros(lattice.n_panels)
     if vrc > 0.0:
-        front = np.full(lattice.strip_y.size, -1)
+        k = np.arange(lattice.n_panels)  # first and last panel of each strip
+        front = np.full(lattice.strip_y.size, lattice.n_panels)
         aft = np.full(lattice.strip_y.size, -1)
-        for k in range(lattice.n_panels - 1, -1, -1):  # first and last panel of each strip
-            front[lattice.strip_index[k]] = k
-        for k in range(lattice.n_panels):
-            aft[lattice.strip_index[k]] = k
+        np.minimum.at(front, lattice.strip_index, k)
+        np.maximum.at(aft, lattice.strip_index, k)
         c = lattice.corners
         left = np.linalg.norm(c[aft, 3] - c[front, 0], axis=1)
         right = np.linalg.norm(c[aft, 2] - c[front, 1], axis=1)

@@ -33,7 +33,8 @@ as metres):
   SECTION's for its interval (``LiftingSurface.span_intervals``). The lattice takes AVL's rules
   for ``.avl`` input: Ainc tilts the normals (``incidence_rule="normals"``), control
   panels keep their spacing across the hinge (``split_at_hinge=False``), the trailing legs
-  follow AVL's convention (``trailing_legs="body"``: along the body x axis) and a
+  follow AVL's convention in free air (``trailing_legs="avl"``: along the body x axis; in
+  ground effect along the ground, docs/vlm_solver.md) and a
   horseshoe acting on another component has AVL's core (``component_core``).
 - Vertical surfaces (sections at one y, spread in z: fins, endplates) are kept and solved
   with their ground images. A surface in the plane y = 0 (a centreline fin) is its own mirror
@@ -333,9 +334,10 @@ def _core_line(lines: _Lines) -> tuple[int, tuple[float, float]]:
     """CORE: (line number, (VRCOREC, VRCOREW)); SRCORE (bodies) is read and not used."""
     lineno = lines.peek()[0]
     vrc, vrw, _ = lines.numbers("CORE VRCOREC VRCOREW SRCORE", 3, 3)
-    if vrc < 0 or vrw < 0:
+    if not (0.0 <= vrc <= 5.0 and 0.0 <= vrw <= 10.0):
         raise ConfigError(f"{show_path(lines.path)}: line {lineno}: CORE VRCOREC = {vrc:g}, "
-                          f"VRCOREW = {vrw:g} must be >= 0")
+                          f"VRCOREW = {vrw:g}: give VRCOREC in [0, 5] strip chords and "
+                          "VRCOREW in [0, 10] strip widths (AVL's own limits)")
     return lineno, (float(vrc), float(vrw))
 
 
@@ -516,7 +518,7 @@ def parse_avl(path: str | Path) -> tuple[AircraftGeometry, dict]:
     try:
         check_surfaces_apart(surfaces)
         geometry = AircraftGeometry(surfaces=tuple(surfaces), S_ref=sref, c_ref=cref, b_ref=bref,
-                                    x_cg=xref, z_cg=zref, trailing_legs="body",
+                                    x_cg=xref, z_cg=zref, trailing_legs="avl",
                                     component_core=max(cores)[1] if cores
                                     else AVL_COMPONENT_CORE)
     except GeometryError as exc:
