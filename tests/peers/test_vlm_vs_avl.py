@@ -18,9 +18,9 @@ Where the models still differ (not compared here):
   a body-axes plane (the ground condition on the horizontal ground fails at O(alpha)); here
   the geometry rotates above a horizontal ground, the ground condition holds and the legs
   leave the trailing edge parallel to the ground (docs/vlm_solver.md says why);
-- AFILE camber: AVL splines the airfoil's mean line its own way (the ``afile`` work); the
-  glider is compared with flat sections (its dihedral, Ainc, SCALE/TRANSLATE, fin and T-tail,
-  components as written, kept).
+- (AFILE camber is AVL's rule too; the cambered decks and the glider with its AFILE are
+  compared in test_avl_airfoils.py. Here the glider has flat sections: its dihedral, Ainc,
+  SCALE/TRANSLATE, fin and T-tail, components as written, kept.)
 
 With our TOML model instead (legs along the freestream, no core) the same decks differ by
 +1.7e-4 (flat), +8.4e-4 (cambered, cranked_sections.avl) in C_L at 2 deg, and on

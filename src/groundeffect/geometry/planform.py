@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from groundeffect.errors import GeometryError, InputError
+from groundeffect.geometry.akima import akima
 from groundeffect.limits import (ANGLE_DEG, CHORD_FRACTION, LENGTH, N_CHORD, N_SPAN,
                                  POSITIVE_LENGTH)
 from groundeffect.inputs import excerpt, parse_number
@@ -89,31 +90,48 @@ class CamberLine:
     """Mean line of a section, sampled: ``x_over_c`` ascending in [0, 1], ``z_over_c`` [-].
 
     ``name`` says where it came from (``"flat"``, ``"NACA 2412"``, a file name).
+    ``slope_table``: optional (x/c nodes ascending from 0 to 1, dz/dx there), AVL's table of
+    camber slopes (:mod:`groundeffect.geometry.avl_camber`); when given, :meth:`slope` is
+    Akima's interpolant of it (AVL's rule), else the slope of the sampled mean line.
     """
 
     x_over_c: np.ndarray
     z_over_c: np.ndarray
     name: str = "flat"
+    # in the repr: the derivative cache keys a geometry by its repr
+    slope_table: tuple[np.ndarray, np.ndarray] | None = field(default=None, compare=False)
 
     def __post_init__(self) -> None:
-        x = np.asarray(self.x_over_c, dtype=float)
-        zc = np.asarray(self.z_over_c, dtype=float)
-        if x.ndim != 1 or x.shape != zc.shape or x.size < 2:
-            raise GeometryError(f"camber line {self.name!r}: x/c and z/c must be 1-D arrays of "
-                                "the same length >= 2")
-        require_finite(f"camber line {self.name!r}", np.concatenate([x, zc]))
-        if np.any(np.diff(x) <= 0) or abs(x[0]) > 1e-9 or abs(x[-1] - 1.0) > 1e-9:
-            raise GeometryError(f"camber line {self.name!r}: x/c must increase strictly from "
-                                "0 to 1")
+        x, zc = self._samples("x/c and z/c", self.x_over_c, self.z_over_c)
         object.__setattr__(self, "x_over_c", x)
         object.__setattr__(self, "z_over_c", zc)
+        if self.slope_table is not None:
+            object.__setattr__(self, "slope_table",
+                               self._samples("slope table x/c and dz/dx", *self.slope_table))
+
+    def _samples(self, what: str, x, y) -> tuple[np.ndarray, np.ndarray]:
+        """(x, y) as float arrays, x ascending strictly from 0 to 1, else GeometryError."""
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        if x.ndim != 1 or x.shape != y.shape or x.size < 2:
+            raise GeometryError(f"camber line {self.name!r}: {what} must be 1-D arrays of "
+                                "the same length >= 2")
+        require_finite(f"camber line {self.name!r}", np.concatenate([x, y]))
+        if np.any(np.diff(x) <= 0) or abs(x[0]) > 1e-9 or abs(x[-1] - 1.0) > 1e-9:
+            raise GeometryError(f"camber line {self.name!r}: {what.split(' and ')[0]} must "
+                                "increase strictly from 0 to 1")
+        return x, y
 
     @classmethod
     def flat(cls) -> "CamberLine":
         return cls(np.array([0.0, 1.0]), np.array([0.0, 0.0]), "flat")
 
     def slope(self, x_over_c):
-        """dz/dx of the mean line at ``x_over_c`` (linear interpolation of the sampled slope)."""
+        """dz/dx of the mean line at ``x_over_c``: Akima's interpolant of ``slope_table`` when
+        there is one (AVL's rule), else linear interpolation of the sampled mean line's slope
+        between the midpoints of its intervals."""
+        if self.slope_table is not None:
+            return akima(*self.slope_table, np.asarray(x_over_c, dtype=float))[0]
         x, zc = self.x_over_c, self.z_over_c
         mid = 0.5 * (x[1:] + x[:-1])
         dzdx = np.diff(zc) / np.diff(x)
@@ -164,7 +182,11 @@ class ControlSurface:
 @dataclass(frozen=True)
 class WingSection:
     """One spanwise station of a surface: leading edge (x_le, y, z_le) [m], chord [m],
-    twist [rad] (nose up, about the leading edge) and the section's camber line."""
+    twist [rad] (nose up, about the leading edge) and the section's camber line.
+
+    ``claf`` [-]: AVL's CLAF, the section's lift-slope factor in (0, 2): the lattice moves
+    each control point from the three-quarter point of its panel's grid step by that factor
+    (AVL's CSPACER; blended between sections by chord). 1 keeps the plain lattice."""
 
     y: float
     chord: float
@@ -172,10 +194,14 @@ class WingSection:
     z_le: float = 0.0
     twist: float = 0.0
     camber: CamberLine = field(default_factory=CamberLine.flat)
+    claf: float = 1.0
 
     def __post_init__(self) -> None:
-        for n in ("y", "chord", "x_le", "z_le", "twist"):
+        for n in ("y", "chord", "x_le", "z_le", "twist", "claf"):
             require_finite(f"section {n}", getattr(self, n))
+        if not 0.0 < self.claf < 2.0:
+            raise GeometryError(f"section at y = {self.y:g} m: claf = {self.claf:g} must be in "
+                                "(0, 2) (AVL's CLAF lift-slope factor; 1 for none)")
         if self.chord <= 0:
             raise GeometryError(f"section at y = {self.y:g} m has chord {self.chord:g} m; a "
                                 "chord must be > 0")
