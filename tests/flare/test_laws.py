@@ -75,7 +75,16 @@ def test_closed_loop_roots_equal_control_feedback_for_every_law(paper_aircraft, 
             A5 = build_linear_model(d, p).A
             plant = control.ss(np.array(A5)[1:, 1:], [[0], [0], [1], [0]], np.eye(4),
                                np.zeros((4, 1)))
-            poles = np.sort_complex(control.feedback(plant, np.asarray(cl.K)).poles())
+            if law.name == "lqi":
+                # the integrator as its own system: d xi/dtau = t_n c_bar dz (xi in m s),
+                # u = -(K x + t_n^2 k_I xi), from the law's SI gain k_I alone
+                k_I = law.integral_gain_at(z * p.c_bar)
+                ctrl = control.ss([[0.0]], [[0, 0, 0, p.t_n * p.c_bar]],
+                                  [[p.t_n ** 2 * k_I]], np.asarray(cl.K))
+                assert cl.A.shape == (5, 5)
+            else:
+                ctrl = np.asarray(cl.K)
+            poles = np.sort_complex(control.feedback(plant, ctrl).poles())
             eig = np.sort_complex(cl.eigenvalues())
             np.testing.assert_allclose(poles, eig, atol=1e-9 * np.max(np.abs(eig)))
             np.testing.assert_allclose(np.sort_complex(np.roots(cl.characteristic_polynomial())),

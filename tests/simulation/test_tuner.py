@@ -78,3 +78,24 @@ def test_scale_height_derivatives(paper_aircraft):
         np.testing.assert_allclose(s.columns[name], want, rtol=1e-15, equal_nan=True)
     np.testing.assert_allclose(scale_height_derivatives(t, 1.0).columns["Cm_z"],
                                t.columns["Cm_z"], rtol=0)
+
+
+def test_extra_cases_enter_the_cost_as_a_mean(paper_aircraft, case):
+    """With the aircraft without ground effect as an extra case, the tuner's cost is the mean
+    over both cases' flares, recomputed here from evaluate_law on each; pool = serial."""
+    free = FlareCase(parameters=paper_aircraft.parameters,
+                     model=build_coefficient_model(paper_aircraft.derivatives,
+                                                   ground_effect=False))
+    cond = (EntryCondition(math.radians(3.0), 1.0),)
+    law = FlareLaw(0.03, 2.0)
+    res = tune_law(law, case, conditions=cond, max_evaluations=3, extra_cases=(free,))
+    both = evaluate_law(law, case, cond) + evaluate_law(law, free, cond)
+    assert res.initial_cost == pytest.approx(np.mean([m.cost for m in both]), rel=1e-12)
+    assert len(res.metrics) == 2
+    again = evaluate_law(res.law, case, cond) + evaluate_law(res.law, free, cond)
+    assert res.cost == pytest.approx(mean_cost(again)[0], rel=1e-12)
+    par = tune_law(law, case, conditions=cond, max_evaluations=3, extra_cases=(free,),
+                   workers=2)
+    assert par.parameters == res.parameters and par.cost == res.cost
+    with pytest.raises(Exception, match="extra_cases must be FlareCase"):
+        tune_law(law, case, conditions=cond, max_evaluations=1, extra_cases=(1.0,))

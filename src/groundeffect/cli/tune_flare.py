@@ -39,6 +39,11 @@ def tune_flare_command(
     no_ground_effect: Annotated[bool, typer.Option(
         "--no-ground-effect", help="Tune without ground effect (design model and aircraft).")]
         = False,
+    also_no_ground_effect: Annotated[bool, typer.Option(
+        "--also-no-ground-effect", help="Also fly every tuning condition without ground effect, "
+                                        "the law still designed with it, and minimise the mean "
+                                        "cost of both (a law that does not rely on the ground "
+                                        "cushion).")] = False,
     source: Annotated[Optional[str], typer.Option(
         "--source", help="Derivative table: 'paper' (the configuration's table) or 'vlm'; "
                          "default: the file's table if it has one.", show_default=False)] = None,
@@ -64,12 +69,21 @@ def tune_flare_command(
     params = parse_law_params(law_param)
     aircraft = load_config(config)
     table, _ = derivative_table(aircraft, source=source)
+    if also_no_ground_effect and no_ground_effect:
+        raise InputError("--also-no-ground-effect adds the flight without ground effect to a "
+                         "tuning with it; drop one of --no-ground-effect and "
+                         "--also-no-ground-effect")
     model = build_coefficient_model(table, ground_effect=not no_ground_effect)
     start = build_law(law, params, parameters=aircraft.parameters, model=model)
     case = FlareCase(parameters=aircraft.parameters, model=model)
-    result = tune_law(start, case, max_evaluations=max_evaluations, workers=workers)
+    extra = (FlareCase(parameters=aircraft.parameters,
+                       model=build_coefficient_model(table, ground_effect=False)),) \
+        if also_no_ground_effect else ()
+    result = tune_law(start, case, max_evaluations=max_evaluations, workers=workers,
+                      extra_cases=extra)
     validation = evaluate_law(result.law, case, VALIDATION_CONDITIONS)
     v_cost, v_terms = mean_cost(validation)
+    n_first = len(result.metrics) // (1 + len(extra))
     if json:
         emit_json({"law": law, "initial_parameters": result.initial_parameters,
                    "parameters": result.parameters, "initial_cost": result.initial_cost,
@@ -77,7 +91,10 @@ def tune_flare_command(
                    "terms": result.terms, "n_evaluations": result.n_evaluations,
                    "wall_time_s": result.wall_time_s, "workers": result.workers,
                    "message": result.message, "ground_effect": not no_ground_effect,
-                   "tuning": [_metrics_json(m) for m in result.metrics],
+                   "also_no_ground_effect": also_no_ground_effect,
+                   "tuning": [_metrics_json(m) for m in result.metrics[:n_first]],
+                   "tuning_no_ground_effect": [_metrics_json(m)
+                                               for m in result.metrics[n_first:]],
                    "validation_cost": v_cost, "validation_terms": v_terms,
                    "validation": [_metrics_json(m) for m in validation]})
         return

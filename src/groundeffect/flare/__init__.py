@@ -15,6 +15,7 @@ _HOME = {
     "ClosedLoopModel": "closed_loop", "build_closed_loop": "closed_loop",
     "closed_loop_polynomial": "closed_loop", "height_stabilising_gain": "closed_loop",
     "FeedbackGains": "law", "FlareControlLaw": "law", "FlareLaw": "law", "FlareState": "law",
+    "FlareLawWithState": "law", "LawStateLinearisation": "law", "law_state_size": "law",
     "RootLocus": "root_locus", "Threshold": "root_locus", "P_unstable_below_z": "root_locus",
     "closed_loop_modes": "root_locus", "root_locus_gain": "root_locus",
     "root_locus_height": "root_locus",
@@ -26,7 +27,9 @@ if TYPE_CHECKING:  # pragma: no cover
     from groundeffect.flare.closed_loop import (ClosedLoopModel, build_closed_loop,
                                                 closed_loop_polynomial,
                                                 height_stabilising_gain)
-    from groundeffect.flare.law import FeedbackGains, FlareControlLaw, FlareLaw, FlareState
+    from groundeffect.flare.law import (FeedbackGains, FlareControlLaw, FlareLaw,
+                                        FlareLawWithState, FlareState, LawStateLinearisation,
+                                        law_state_size)
     from groundeffect.flare.root_locus import (P_unstable_below_z, RootLocus, Threshold,
                                                closed_loop_modes, root_locus_gain,
                                                root_locus_height)

@@ -29,6 +29,17 @@ characteristic polynomial (Eq. B4, our Table B2, derived in
     D_R = v0^3 mu l_y^2 [C_Lz (C_malphadot + C_mq) + K_hat tau_v v0 C_Lalpha]
     E_R = v0^4 mu l_y^2 [K_hat C_Lalpha + mu (C_Lz C_malpha - C_Lalpha C_mz)]
 
+A law with internal states w (SI; :class:`~groundeffect.flare.law.FlareLawWithState`, e.g. an
+integrator of the height error) linearises to dw/dt = F w + G e, theta_ddot_R = ... - K_w w,
+with the SI errors e = S x, S = [[0, 0, 0, c_bar], [c_bar mu v0/t_n, 0, 0, 0], [0, 1, 0, 0],
+[0, 0, 1/t_n, 0]] (so that K = t_n^2 k S). In tau the controller is dw/dtau = t_n F w +
+t_n G S x, u = -K x - t_n^2 K_w w, and the closed loop on [x, w] is::
+
+    A_cl = [[A4 - B K,  -B t_n^2 K_w],
+            [t_n G S,    t_n F      ]]
+
+one root more per law state (:func:`build_closed_loop`).
+
 C_D0, C_Dalpha and C_Dz drop out with the speed equation. Without the controller
 E_R = v0^4 mu^2 l_y^2 C_malpha HS: with an ideal autothrottle, static height instability
 (HS > 0) is a real root in the right half plane, and the gain needs
@@ -38,7 +49,7 @@ K_hat > -mu C_malpha HS / C_Lalpha to remove it.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -47,7 +58,7 @@ from groundeffect.derivatives.table import DerivativeSet
 from groundeffect.dynamics.linear import (POLYNOMIAL_VARIANTS, LinearSystemAtHeight,
                                           build_linear_model)
 from groundeffect.errors import InputError
-from groundeffect.flare.law import FlareControlLaw, FlareLaw
+from groundeffect.flare.law import FlareControlLaw, FlareLaw, law_state_size
 from groundeffect.validation import require_finite
 
 #: State of the closed loop (the speed is held by the autothrottle).
@@ -56,11 +67,14 @@ CLOSED_LOOP_STATE_NAMES: tuple[str, ...] = ("gamma", "theta", "q_hat", "z")
 
 @dataclass(frozen=True)
 class ClosedLoopModel(LinearSystemAtHeight):
-    """Linear closed loop at one height (state :data:`CLOSED_LOOP_STATE_NAMES`, per tau).
+    """Linear closed loop at one height (state :attr:`state_names`, per tau).
 
-    A: 4x4 closed-loop matrix, A = plant_A - plant_B K. plant_A, plant_B: the open loop with the
-    autothrottle, input u = commanded dq_hat' (pitch acceleration in tau units). K: 1x4 gain
-    row of the law at this height (:func:`law_gain_row`). controller: the law.
+    A: closed-loop matrix, A = plant_A - plant_B K for a law without internal states (4x4), and
+    with them the (4+k)x(4+k) matrix of the module docstring. plant_A, plant_B: the open loop
+    with the autothrottle, input u = commanded dq_hat' (pitch acceleration in tau units). K: 1x4
+    gain row of the law at this height on the plant state (:func:`law_gain_row`). controller:
+    the law. law_F (k, k), law_G (k, 4), law_K (1, k): the law's states as a dynamic controller
+    in tau, dw/dtau = law_F w + law_G x, u = -K x - law_K w (empty for a law without).
     """
 
     A: np.ndarray
@@ -71,6 +85,14 @@ class ClosedLoopModel(LinearSystemAtHeight):
     derivatives: DerivativeSet
     parameters: AircraftParameters
     v_hat_0: float
+    law_F: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    law_G: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))
+    law_K: np.ndarray = field(default_factory=lambda: np.zeros((1, 0)))
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        """The plant's states and then the law's (e.g. ``int_eH_m_s``)."""
+        return CLOSED_LOOP_STATE_NAMES + tuple(getattr(self.controller, "law_state_names", ()))
 
     @property
     def K_hat(self) -> float:
@@ -102,11 +124,23 @@ class ClosedLoopModel(LinearSystemAtHeight):
                           states=list(CLOSED_LOOP_STATE_NAMES), inputs=["q_hat_dot_cmd"],
                           outputs=list(CLOSED_LOOP_STATE_NAMES))
 
-    def to_state_space(self):
-        """The closed loop as ``control.StateSpace`` through ``control.feedback`` (u = -K x)."""
+    def controller_state_space(self):
+        """The law as ``control.StateSpace`` from the plant state x to v = -u: a static gain
+        K for a law without states, else dw/dtau = law_F w + law_G x, v = law_K w + K x."""
         import control
 
-        return control.feedback(self.plant_state_space(), np.asarray(self.K), sign=-1)
+        if self.law_F.shape[0] == 0:
+            return control.ss([], [], [], np.asarray(self.K))
+        return control.ss(self.law_F, self.law_G, self.law_K, np.asarray(self.K))
+
+    def to_state_space(self):
+        """The closed loop as ``control.StateSpace`` through ``control.feedback`` (u = -v)."""
+        import control
+
+        if self.law_F.shape[0] == 0:
+            return control.feedback(self.plant_state_space(), np.asarray(self.K), sign=-1)
+        return control.feedback(self.plant_state_space(), self.controller_state_space(),
+                                sign=-1)
 
 
 def autothrottle_plant(derivatives: DerivativeSet,
@@ -135,6 +169,34 @@ def law_gain_row(law: FlareControlLaw, derivatives: DerivativeSet,
     return row[None, :]
 
 
+def error_map(derivatives: DerivativeSet, parameters: AircraftParameters) -> np.ndarray:
+    """S (4x4): the SI errors [eH, eHdot, etheta, eq] = S x of the tau-unit plant state
+    x = [dgamma, dtheta, dq_hat, dz] at the height of ``derivatives`` (module docstring)."""
+    p = parameters
+    v0 = 1.0 / math.sqrt(derivatives.CL_0)
+    S = np.zeros((4, 4))
+    S[0, 3] = p.c_bar
+    S[1, 0] = p.c_bar * p.mu * v0 / p.t_n
+    S[2, 1] = 1.0
+    S[3, 2] = 1.0 / p.t_n
+    return S
+
+
+def law_state_matrices(law: FlareControlLaw, derivatives: DerivativeSet,
+                       parameters: AircraftParameters):
+    """(law_F, law_G, law_K) in tau units of a law's internal states at the height of
+    ``derivatives`` (module docstring): t_n F, t_n G S and t_n^2 K_w."""
+    k = law_state_size(law)
+    if k == 0:
+        return np.zeros((0, 0)), np.zeros((0, 4)), np.zeros((1, 0))
+    lin = law.law_state_linearisation(float(derivatives.z) * parameters.c_bar)
+    F = np.asarray(lin.F, dtype=float).reshape(k, k)
+    G = np.asarray(lin.G, dtype=float).reshape(k, 4)
+    K_w = np.asarray(lin.K_w, dtype=float).reshape(1, k)
+    t_n = parameters.t_n
+    return t_n * F, t_n * G @ error_map(derivatives, parameters), t_n ** 2 * K_w
+
+
 def build_closed_loop(derivatives: DerivativeSet, parameters: AircraftParameters,
                       controller: FlareControlLaw) -> ClosedLoopModel:
     """Closed loop of the linear model with ideal autothrottle and a flare law at one height."""
@@ -142,17 +204,21 @@ def build_closed_loop(derivatives: DerivativeSet, parameters: AircraftParameters
         raise InputError("controller must be a flare law, e.g. FlareLaw(V_R=..., T_v=...)")
     A4, B, v0 = autothrottle_plant(derivatives, parameters)
     K = law_gain_row(controller, derivatives, parameters)
+    F, G, K_w = law_state_matrices(controller, derivatives, parameters)
     with np.errstate(over="ignore", invalid="ignore"):
         A_cl = A4 - B @ K
+        if F.shape[0]:
+            A_cl = np.block([[A_cl, -B @ K_w], [G, F]])
     if not np.all(np.isfinite(A_cl)):
         raise InputError(f"the {controller.name} law's gains {controller.tunable()} overflows "
                          f"the closed-loop matrix at z = {derivatives.z:g} (row K = "
                          f"{K.ravel().tolist()}); give gains of the paper's order, V_R <= 0.1 "
                          "and T_v of a few seconds")
-    for arr in (A_cl, A4, B, K):
+    for arr in (A_cl, A4, B, K, F, G, K_w):
         arr.setflags(write=False)
     return ClosedLoopModel(A=A_cl, plant_A=A4, plant_B=B, K=K, controller=controller,
-                           derivatives=derivatives, parameters=parameters, v_hat_0=v0)
+                           derivatives=derivatives, parameters=parameters, v_hat_0=v0,
+                           law_F=F, law_G=G, law_K=K_w)
 
 
 def closed_loop_polynomial(derivatives: DerivativeSet, parameters: AircraftParameters,

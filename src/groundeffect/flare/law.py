@@ -63,6 +63,9 @@ class FlareState:
     gamma: float
     alpha: float
     V: float
+    #: The law's own states (SI, the order of its ``law_state_names``; e.g. the integral of the
+    #: height error [m s]); () for a law without (every law but the stateful ones).
+    law_state: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -90,6 +93,12 @@ class FlareControlLaw(Protocol):
     height H [m] (its linearisation; the feedforward and references do not enter it).
     ``tunable()`` / ``with_tunable(values)``: the parameters the tuner varies (name -> value,
     all > 0, searched in log space) and a copy of the law with new values.
+
+    A law may carry an internal state w (e.g. an integrator): then it is also a
+    :class:`FlareLawWithState`, the simulation integrates w from 0 at the flare entry and
+    hands it to the law in ``FlareState.law_state``, and the linear closed loop carries its
+    linearisation. A law without one (:func:`law_state_size` 0) is flown and linearised exactly
+    as before.
     """
 
     name: ClassVar[str]
@@ -102,6 +111,42 @@ class FlareControlLaw(Protocol):
     def tunable(self) -> dict[str, float]: ...
 
     def with_tunable(self, values: dict[str, float]) -> "FlareControlLaw": ...
+
+
+@dataclass(frozen=True)
+class LawStateLinearisation:
+    """The linearisation of a law's internal state w (k states, SI) at one height:
+
+        dw/dt = F w + G e,     theta_ddot_R = ... - K_w . w,
+
+    with e = [eH, eHdot, etheta, eq] the errors of the module docstring. F: (k, k) [1/s],
+    G: (k, 4), K_w: (k,) (e.g. for the integral of the height error, F = 0, G = [1, 0, 0, 0]
+    and K_w = k_I [rad/s^2 per m s])."""
+
+    F: np.ndarray
+    G: np.ndarray
+    K_w: np.ndarray
+
+
+@runtime_checkable
+class FlareLawWithState(FlareControlLaw, Protocol):
+    """A flare law with internal states (see :class:`FlareControlLaw`).
+
+    law_state_names: the states' names (with units), in order. ``law_state_rates(state, H0=)``:
+    dw/dt (SI, per second) for the state at ``state.t``, ``state.law_state`` holding w.
+    ``law_state_linearisation(H)``: its :class:`LawStateLinearisation` at height H [m].
+    """
+
+    law_state_names: ClassVar[tuple[str, ...]]
+
+    def law_state_rates(self, state: FlareState, *, H0: float) -> np.ndarray: ...
+
+    def law_state_linearisation(self, H: float) -> LawStateLinearisation: ...
+
+
+def law_state_size(law: FlareControlLaw) -> int:
+    """The number of internal states of ``law`` (0 for a law without)."""
+    return len(getattr(law, "law_state_names", ()))
 
 
 def check_gain(name: str, value, *, unit: str, example: str) -> float:

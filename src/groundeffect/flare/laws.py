@@ -8,6 +8,10 @@
 - ``lqr``: the same structure with the four gains from a linear-quadratic regulator designed on
   the 5-state linear model with height (speed held) at several heights, interpolated in ln z
   (:class:`LQRFlareLaw`, built by :func:`design_lqr_law`).
+- ``lqi``: LQR on the same model augmented with the integral of the height error (LQI), so
+  that a steady error of the feedforward (a model error) leaves no steady height error: the
+  law's one internal state xi = int eH dt [m s] starts at 0 at the flare entry and is
+  clamped (:class:`LQIFlareLaw`, built by :func:`design_lqi_law`).
 
 The reference of the last two (:class:`PathReference`) is the ideal path of Eq. 10 flown at V0 on
 a *design* coefficient model: theta_ref(t) is the attitude that flies it (``ideal_pitch``), q_ref
@@ -31,8 +35,8 @@ from groundeffect.aircraft import AircraftParameters
 from groundeffect.dynamics.coefficients import TableCoefficientModel
 from groundeffect.errors import InputError
 from groundeffect.flare.law import (LAW_NAMES, T_F_PAPER, FeedbackGains, FlareControlLaw, FlareLaw,
-                                    FlareState, check_gain, ideal_height, ideal_height_rate,
-                                    ideal_pitch)
+                                    FlareState, LawStateLinearisation, check_gain, ideal_height,
+                                    ideal_height_rate, ideal_pitch)
 from groundeffect.validation import require_positive
 
 
@@ -266,21 +270,14 @@ class LQRFlareLaw:
 
     def __post_init__(self) -> None:
         _check_reference(self.reference, self.t_F)
-        lz = np.log(self.z_design)
-        spline = CubicSpline(lz, self.gains, bc_type="natural") if lz.size > 2 else None
-        object.__setattr__(self, "_spline", spline)
+        object.__setattr__(self, "_spline", _gain_spline(self.z_design, self.gains))
         object.__setattr__(self, "_c_bar", self.reference.parameters.c_bar)
 
     def gains_at(self, H: float) -> FeedbackGains:
         """Gains at height H [m]: a natural cubic spline in ln z through the designs (held at
         the end designs outside them)."""
-        if self._spline is None:
-            k = [float(np.interp(math.log(H / self._c_bar), np.log(self.z_design),
-                                 self.gains[:, j])) for j in range(4)]
-            return FeedbackGains(*k)
-        lz = self._spline.x
-        s = min(max(math.log(max(H, 1e-12) / self._c_bar), lz[0]), lz[-1])
-        return FeedbackGains(*(float(v) for v in self._spline(s)))
+        return FeedbackGains(*_gains_at(self._spline, self.z_design, self.gains,
+                                        H / self._c_bar))
 
     def pitch_acceleration(self, state: FlareState, *, H0: float) -> float:
         return _feedback(self.gains_at(state.H), state, H0=H0, t_F=self.t_F,
@@ -294,6 +291,23 @@ class LQRFlareLaw:
     def with_tunable(self, values: dict[str, float]) -> "LQRFlareLaw":
         return design_lqr_law(self.reference, **{**self.tunable(), **values},
                               z_design=self.z_design, feedforward=self.feedforward)
+
+
+def _gain_spline(z_design: np.ndarray, gains: np.ndarray):
+    """A natural cubic spline in ln z through the designs' gains (None for two designs or
+    fewer: then linear)."""
+    lz = np.log(z_design)
+    return CubicSpline(lz, gains, bc_type="natural") if lz.size > 2 else None
+
+
+def _gains_at(spline, z_design: np.ndarray, gains: np.ndarray, z: float) -> list[float]:
+    """The gains at height z [-] through ``_gain_spline``'s spline, held at the end designs."""
+    if spline is None:
+        return [float(np.interp(math.log(z), np.log(z_design), gains[:, j]))
+                for j in range(gains.shape[1])]
+    lz = spline.x
+    s = min(max(math.log(max(z, 1e-12)), lz[0]), lz[-1])
+    return [float(v) for v in spline(s)]
 
 
 def lqr_gain_row(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray) -> np.ndarray:
@@ -320,6 +334,42 @@ def lqr_weights(parameters: AircraftParameters, v_hat_0: float, *, H_scale: floa
     return Q, R
 
 
+def _design_heights(model, z_design) -> np.ndarray:
+    """The design heights: given (positive, rising) or 13 geometric over the table."""
+    if z_design is None:
+        z_design = np.geomspace(model.z_min, model.z_max, 13)
+    z_design = np.asarray(z_design, dtype=float)
+    if z_design.ndim != 1 or z_design.size < 1 or np.any(np.diff(z_design) <= 0) \
+            or np.any(z_design <= 0):
+        raise InputError(f"LQR design heights must be positive and rising, got "
+                         f"{z_design.tolist()}")
+    return z_design
+
+
+def _lqr_designs(reference: PathReference, scales: dict, z_design: np.ndarray, *,
+                 I_scale: float | None = None) -> np.ndarray:
+    """(n, 4) SI gains [k_H, k_H_dot, k_theta, k_q] of the LQR designs at ``z_design``, or with
+    ``I_scale`` [m s] the (n, 5) gains [..., k_I] of the LQI designs (:func:`lqi_plant`)."""
+    from groundeffect.flare.closed_loop import autothrottle_plant
+
+    model, p = reference.model, reference.parameters
+    t_n, c = p.t_n, p.c_bar
+    rows = []
+    for z in z_design:
+        d = model.derivatives_at(float(z))
+        A, B, v0 = autothrottle_plant(d, p)
+        Q, R = lqr_weights(p, v0, **scales)
+        if I_scale is not None:
+            A, B, Q = lqi_plant(A, B, Q, t_n=t_n, c_bar=c, I_scale=I_scale)
+        K = lqr_gain_row(A, B, Q, R).ravel()
+        row = [K[3] / (t_n ** 2 * c), K[0] / (t_n * c * p.mu * v0), K[1] / t_n ** 2,
+               K[2] / t_n]
+        if I_scale is not None:
+            row.append(K[4] / t_n ** 2)
+        rows.append(row)
+    return np.array(rows)
+
+
 def design_lqr_law(reference: PathReference, *, H_scale: float = 0.205,
                    H_dot_scale: float = 0.694, theta_scale: float = 0.0533,
                    q_scale: float = 0.222, u_scale: float = 0.0304, z_design=None,
@@ -329,35 +379,145 @@ def design_lqr_law(reference: PathReference, *, H_scale: float = 0.205,
     :mod:`groundeffect.dynamics.linear` with the speed held (flare.closed_loop's plant), with the
     weights of :func:`lqr_weights`; the gains are stored in SI. The default scales are the
     tuner's (``groundeffect tune-flare --law lqr``, docs/flare_laws.md)."""
-    from groundeffect.flare.closed_loop import autothrottle_plant
-
     if not isinstance(reference, PathReference):
         _check_reference(reference, T_F_PAPER)
     scales = dict(H_scale=H_scale, H_dot_scale=H_dot_scale, theta_scale=theta_scale,
                   q_scale=q_scale, u_scale=u_scale)
     for n, v in scales.items():
         require_positive(f"LQR {n}", v, fix="give a positive scale")
-    model, p = reference.model, reference.parameters
-    if z_design is None:
-        z_design = np.geomspace(model.z_min, model.z_max, 13)
-    z_design = np.asarray(z_design, dtype=float)
-    if z_design.ndim != 1 or z_design.size < 1 or np.any(np.diff(z_design) <= 0) \
-            or np.any(z_design <= 0):
-        raise InputError(f"LQR design heights must be positive and rising, got "
-                         f"{z_design.tolist()}")
-    t_n, c = p.t_n, p.c_bar
-    rows = []
-    for z in z_design:
-        d = model.derivatives_at(float(z))
-        A, B, v0 = autothrottle_plant(d, p)
-        Q, R = lqr_weights(p, v0, **scales)
-        K = lqr_gain_row(A, B, Q, R).ravel()
-        rows.append([K[3] / (t_n ** 2 * c), K[0] / (t_n * c * p.mu * v0), K[1] / t_n ** 2,
-                     K[2] / t_n])
-    gains = np.array(rows)
+    z_design = _design_heights(reference.model, z_design)
+    gains = _lqr_designs(reference, scales, z_design)
     for arr in (z_design, gains):
         arr.setflags(write=False)
     return LQRFlareLaw(reference=reference, **scales, z_design=z_design, gains=gains,
+                       feedforward=feedforward, t_F=reference.t_F)
+
+
+# ----------------------------------------------------------------------------- LQI
+def lqi_plant(A: np.ndarray, B: np.ndarray, Q: np.ndarray, *, t_n: float, c_bar: float,
+              I_scale: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The autothrottle plant [dgamma, dtheta, dq_hat, dz] (tau units) augmented with
+    xi = int eH dt [m s], d xi/dtau = t_n c_bar dz, and its weight (xi / I_scale)^2 added to
+    Q: (A_a 5x5, B_a 5x1, Q_a 5x5)."""
+    A_a = np.zeros((5, 5))
+    A_a[:4, :4] = A
+    A_a[4, 3] = t_n * c_bar
+    B_a = np.vstack([B, np.zeros((1, B.shape[1]))])
+    Q_a = np.zeros((5, 5))
+    Q_a[:4, :4] = Q
+    Q_a[4, 4] = 1.0 / I_scale ** 2
+    return A_a, B_a, Q_a
+
+
+@dataclass(frozen=True)
+class LQIFlareLaw:
+    """LQR with integral action on the height error, designed at several heights
+    (:func:`design_lqi_law`)::
+
+        theta_ddot_R = ff(t) - [k_H eH + k_Hdot eHdot + k_theta etheta + k_q eq]
+                       - sat(k_I xi),        d xi/dt = eH,  xi(0) = 0 at the flare entry
+
+    reference, H_scale ... u_scale, z_design, feedforward, t_F: as for :class:`LQRFlareLaw`;
+    I_scale [m s]: the Bryson scale of xi. gains: (n, 5) SI gains k_H, k_H_dot, k_theta, k_q,
+    k_I [rad/s^2 per m s] at the designs, interpolated as the LQR law's. integral_limit
+    [rad/s^2]: anti-windup, |k_I xi| is clipped to it and xi stops integrating while the clip
+    holds and eH would drive it further (conditional integration); the linearisation is the
+    unclipped integrator.
+    """
+
+    reference: PathReference
+    H_scale: float
+    H_dot_scale: float
+    theta_scale: float
+    q_scale: float
+    u_scale: float
+    I_scale: float
+    z_design: np.ndarray = field(repr=False)
+    gains: np.ndarray = field(repr=False)
+    integral_limit: float = 0.3
+    feedforward: bool = True
+    t_F: float = T_F_PAPER
+    _spline: object = field(init=False, repr=False, compare=False)
+    _c_bar: float = field(init=False, repr=False, compare=False)
+
+    name: ClassVar[str] = "lqi"
+    law_state_names: ClassVar[tuple[str, ...]] = ("int_eH_m_s",)
+
+    def __post_init__(self) -> None:
+        _check_reference(self.reference, self.t_F)
+        require_positive("LQI integral_limit", self.integral_limit, unit="rad/s^2",
+                         fix="give the largest pitch acceleration the integrator may command, "
+                             "e.g. 0.3")
+        object.__setattr__(self, "_spline", _gain_spline(self.z_design, self.gains))
+        object.__setattr__(self, "_c_bar", self.reference.parameters.c_bar)
+
+    def _all_gains(self, H: float) -> list[float]:
+        return _gains_at(self._spline, self.z_design, self.gains, H / self._c_bar)
+
+    def gains_at(self, H: float) -> FeedbackGains:
+        """The four state-feedback gains at height H [m] (k_I: :meth:`integral_gain_at`)."""
+        return FeedbackGains(*self._all_gains(H)[:4])
+
+    def integral_gain_at(self, H: float) -> float:
+        """k_I [rad/s^2 per m s] at height H [m]."""
+        return self._all_gains(H)[4]
+
+    def _integral(self, state: FlareState) -> tuple[float, float]:
+        """(k_I xi, the clipped k_I xi) [rad/s^2]."""
+        xi = float(state.law_state[0]) if state.law_state else 0.0
+        u = self.integral_gain_at(state.H) * xi
+        lim = self.integral_limit
+        return u, min(max(u, -lim), lim)
+
+    def pitch_acceleration(self, state: FlareState, *, H0: float) -> float:
+        """theta_ddot_R [rad/s^2]; ``state.law_state`` = (xi,) (0 if empty: the entry)."""
+        cmd = _feedback(self.gains_at(state.H), state, H0=H0, t_F=self.t_F,
+                        reference=self.reference, feedforward=self.feedforward)
+        return cmd - self._integral(state)[1] + 0.0
+
+    def law_state_rates(self, state: FlareState, *, H0: float) -> np.ndarray:
+        """d xi/dt = eH [m], 0 while the clip holds and eH drives |xi| further."""
+        eH = state.H - ideal_height(state.t, H0=H0, t_F=self.t_F)
+        u, clipped = self._integral(state)
+        if u != clipped and eH * u > 0:
+            return np.zeros(1)
+        return np.array([eH])
+
+    def law_state_linearisation(self, H: float) -> LawStateLinearisation:
+        return LawStateLinearisation(F=np.zeros((1, 1)), G=np.array([[1.0, 0.0, 0.0, 0.0]]),
+                                     K_w=np.array([self.integral_gain_at(H)]))
+
+    def tunable(self) -> dict[str, float]:
+        return {"H_scale": self.H_scale, "H_dot_scale": self.H_dot_scale,
+                "theta_scale": self.theta_scale, "q_scale": self.q_scale,
+                "u_scale": self.u_scale, "I_scale": self.I_scale}
+
+    def with_tunable(self, values: dict[str, float]) -> "LQIFlareLaw":
+        return design_lqi_law(self.reference, **{**self.tunable(), **values},
+                              z_design=self.z_design, integral_limit=self.integral_limit,
+                              feedforward=self.feedforward)
+
+
+def design_lqi_law(reference: PathReference, *, H_scale: float = 0.205,
+                   H_dot_scale: float = 0.694, theta_scale: float = 0.0533,
+                   q_scale: float = 0.222, u_scale: float = 0.0304, I_scale: float = 0.3,
+                   z_design=None, integral_limit: float = 0.3,
+                   feedforward: bool = True) -> LQIFlareLaw:
+    """LQI designs: :func:`design_lqr_law`'s, each on the plant augmented with the integral of
+    the height error (:func:`lqi_plant`) weighted by (xi / I_scale)^2. The default scales are
+    the tuner's (``groundeffect tune-flare --law lqi``, docs/flare_laws.md)."""
+    if not isinstance(reference, PathReference):
+        _check_reference(reference, T_F_PAPER)
+    scales = dict(H_scale=H_scale, H_dot_scale=H_dot_scale, theta_scale=theta_scale,
+                  q_scale=q_scale, u_scale=u_scale)
+    for n, v in {**scales, "I_scale": I_scale}.items():
+        require_positive(f"LQI {n}", v, fix="give a positive scale")
+    z_design = _design_heights(reference.model, z_design)
+    gains = _lqr_designs(reference, scales, z_design, I_scale=float(I_scale))
+    for arr in (z_design, gains):
+        arr.setflags(write=False)
+    return LQIFlareLaw(reference=reference, **scales, I_scale=float(I_scale),
+                       z_design=z_design, gains=gains, integral_limit=integral_limit,
                        feedforward=feedforward, t_F=reference.t_F)
 
 
@@ -374,8 +534,9 @@ def make_law(name: str, *, parameters: AircraftParameters, model: TableCoefficie
         law = ScheduledFlareLaw(t_F=t_F)
     else:
         ref = PathReference(parameters=parameters, model=model, t_F=t_F)
-        law = AttitudeFlareLaw(reference=ref, t_F=t_F) if name == "attitude" \
-            else design_lqr_law(ref)
+        build = {"attitude": lambda r: AttitudeFlareLaw(reference=r, t_F=t_F),
+                 "lqr": design_lqr_law, "lqi": design_lqi_law}[name]
+        law = build(ref)
     unknown = sorted(set(values) - set(law.tunable()))
     if unknown:
         raise InputError(f"the {name} law has no parameter {', '.join(unknown)}; its parameters "
@@ -383,5 +544,6 @@ def make_law(name: str, *, parameters: AircraftParameters, model: TableCoefficie
     return law.with_tunable(values) if values else law
 
 
-__all__ = ["LAW_NAMES", "AttitudeFlareLaw", "LQRFlareLaw", "PathReference", "ScheduledFlareLaw",
-           "design_lqr_law", "lqr_gain_row", "lqr_weights", "make_law"]
+__all__ = ["LAW_NAMES", "AttitudeFlareLaw", "LQIFlareLaw", "LQRFlareLaw", "PathReference",
+           "ScheduledFlareLaw", "design_lqi_law", "design_lqr_law", "lqi_plant", "lqr_gain_row",
+           "lqr_weights", "make_law"]

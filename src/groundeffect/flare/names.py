@@ -8,4 +8,5 @@ LAW_NAMES: dict[str, str] = {
     "scheduled": "the two-term law with V_R and T_v scheduled on height (ln H)",
     "attitude": "height, height-rate, pitch-attitude and pitch-rate feedback + feedforward",
     "lqr": "LQR state feedback designed on the linear model at 13 heights + feedforward",
+    "lqi": "the LQR law with integral action on the height error (LQI, anti-windup clamp)",
 }

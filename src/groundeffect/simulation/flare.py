@@ -17,6 +17,9 @@ Modelling, stated once:
 - Entry: a steady glide at -glide_angle with v_hat = v_hat_0 = 1/sqrt(C_L0), at the height where
   the ideal exponential is tangent to the glide (H0 = t_F V0 sin(glide_angle)) unless another is
   given; alpha from C_L = cos(gamma)/v_hat^2, q = 0, and an elevator C_m bias cancels C_m there.
+- A law with internal states (:class:`~groundeffect.flare.law.FlareLawWithState`, e.g. an
+  integrator) has them appended to the state vector, in SI, starting at 0 at the flare entry;
+  their rates are the law's ``law_state_rates`` (per second, times t_n per tau).
 - Touchdown: terminal event when H falls to the touchdown height, located by ``solve_ivp``'s
   event root finding to its tolerance. Other terminal events end the run with a status: the
   height leaves the table's range ("left_table_range"), the angle of attack leaves the trim line
@@ -36,7 +39,7 @@ from groundeffect.dynamics.coefficients import TableCoefficientModel
 from groundeffect.dynamics.equations import horizontal_rate, longitudinal_rates
 from groundeffect.errors import InputError
 from groundeffect.flare.law import (FlareControlLaw, FlareLaw, FlareState, ideal_height,
-                                    ideal_height_rate, tangent_entry_height)
+                                    ideal_height_rate, law_state_size, tangent_entry_height)
 from groundeffect.simulation.ideal import IdealFlare, TouchdownValues, ideal_flare
 from groundeffect.validation import require_in_range, require_positive
 
@@ -151,7 +154,8 @@ class FlareHistory:
     t [s], x horizontal distance from the entry [m], H height [m], H_dot vertical speed [m/s,
     up], V airspeed [m/s], gamma, theta, alpha [rad], q pitch rate [rad/s], theta_ddot_R the
     controller's command [rad/s^2], thrust_over_weight [-], H_ideal and H_dot_ideal [m, m/s] of
-    the time-referenced ideal path.
+    the time-referenced ideal path. law_state: (n, k) the law's internal states (SI; k = 0 for a
+    law without; not a CSV column).
     """
 
     t: np.ndarray
@@ -167,6 +171,7 @@ class FlareHistory:
     thrust_over_weight: np.ndarray
     H_ideal: np.ndarray
     H_dot_ideal: np.ndarray
+    law_state: np.ndarray | None = None
 
     #: Column names and units, in order, for CSV output.
     COLUMNS = (("t", "s"), ("x", "m"), ("H", "m"), ("H_dot", "m/s"), ("V", "m/s"),
@@ -223,18 +228,20 @@ def trim_entry(inputs: FlareInputs) -> EntryTrim:
 @dataclass(frozen=True)
 class FlareSystem:
     """The closed-loop flare as a first-order system in tau: y = [v_hat, gamma, theta, q_hat, z,
-    X/c_bar]. ``rhs(tau, y)`` is dy/dtau; ``outputs(tau, y)`` gives (theta_ddot_R [rad/s^2],
-    T/W [-])."""
+    X/c_bar, w...] (w: the law's internal states, SI, if it has any). ``rhs(tau, y)`` is
+    dy/dtau; ``outputs(tau, y)`` gives (theta_ddot_R [rad/s^2], T/W [-])."""
 
     inputs: FlareInputs
     entry: EntryTrim
     H0: float
     # (t_n, v_n, c_bar, mu, l_y) once: the parameters' properties rebuild their units per call
     _k: tuple = field(init=False, repr=False, compare=False)
+    _n_law: int = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         p = self.inputs.parameters
         object.__setattr__(self, "_k", (p.t_n, p.v_n, p.c_bar, p.mu, p.l_y))
+        object.__setattr__(self, "_n_law", law_state_size(self.inputs.law))
 
     @property
     def t_n(self) -> float:
@@ -242,16 +249,25 @@ class FlareSystem:
 
     @property
     def y0(self) -> np.ndarray:
-        return np.append(self.entry.x0, 0.0)
+        """The entry state, X = 0 and the law's states at 0."""
+        return np.append(self.entry.x0, np.zeros(1 + self._n_law))
 
-    def outputs(self, tau: float, y) -> tuple[float, float]:
-        inp = self.inputs
+    def law_input(self, tau: float, y) -> FlareState:
+        """What the law sees at tau for the state y (SI)."""
         t_n, v_n, c_bar = self._k[:3]
         v_hat, gamma, theta, q_hat = float(y[0]), float(y[1]), float(y[2]), float(y[3])
-        z = float(y[4])
         V = v_hat * v_n
-        state = FlareState(t=tau * t_n, H=z * c_bar, H_dot=V * math.sin(gamma), theta=theta,
-                           q=q_hat / t_n, gamma=gamma, alpha=theta - gamma, V=V)
+        w = tuple(float(v) for v in y[6:6 + self._n_law]) if self._n_law else ()
+        return FlareState(t=tau * t_n, H=float(y[4]) * c_bar, H_dot=V * math.sin(gamma),
+                          theta=theta, q=q_hat / t_n, gamma=gamma, alpha=theta - gamma, V=V,
+                          law_state=w)
+
+    def outputs(self, tau: float, y, *, state: FlareState | None = None) -> tuple[float, float]:
+        inp = self.inputs
+        v_hat, gamma, theta = float(y[0]), float(y[1]), float(y[2])
+        z = float(y[4])
+        if state is None:
+            state = self.law_input(tau, y)
         theta_ddot_R = inp.law.pitch_acceleration(state, H0=self.H0)
         if inp.throttle == "auto":
             _, CD = inp.model.lift_drag(theta - gamma, z)
@@ -261,13 +277,18 @@ class FlareSystem:
         return theta_ddot_R, T_W
 
     def rhs(self, tau: float, y) -> np.ndarray:
-        theta_ddot_R, T_W = self.outputs(tau, y)
+        state = self.law_input(tau, y)
+        theta_ddot_R, T_W = self.outputs(tau, y, state=state)
         v_hat = float(y[0])
         t_n, _, _, mu, l_y = self._k
         dCm = self.entry.delta_Cm + theta_ddot_R * t_n ** 2 / (mu * l_y * l_y * v_hat * v_hat)
         dx = longitudinal_rates(y[:5], mu=mu, l_y=l_y, model=self.inputs.model,
                                 thrust_over_weight=T_W, delta_Cm=dCm)
-        return np.append(dx, horizontal_rate(y[:5], mu=mu))
+        out = np.append(dx, horizontal_rate(y[:5], mu=mu))
+        if self._n_law:
+            w_dot = np.asarray(self.inputs.law.law_state_rates(state, H0=self.H0), dtype=float)
+            out = np.concatenate([out, t_n * w_dot])
+        return out
 
 
 def build_flare_system(inputs: FlareInputs) -> FlareSystem:
@@ -382,13 +403,14 @@ def _history(system: FlareSystem, sol, tau_stop: float, dt: float) -> FlareHisto
         t = np.append(np.arange(0.0, t_stop, dt), t_stop) if t_stop > 0 else np.array([0.0])
         Y = sol.sol(t / t_n)
     outs = np.array([system.outputs(tk / t_n, Y[:, k]) for k, tk in enumerate(t)])
-    v_hat, gamma, theta, q_hat, z, X = Y
+    v_hat, gamma, theta, q_hat, z, X = Y[:6]
     return FlareHistory(
         t=t, x=X * p.c_bar, H=z * p.c_bar, H_dot=v_hat * p.v_n * np.sin(gamma), V=v_hat * p.v_n,
         gamma=gamma, theta=theta, alpha=theta - gamma, q=q_hat / t_n,
         theta_ddot_R=outs[:, 0], thrust_over_weight=outs[:, 1],
         H_ideal=ideal_height(t, H0=system.H0, t_F=system.inputs.law.t_F),
-        H_dot_ideal=ideal_height_rate(t, H0=system.H0, t_F=system.inputs.law.t_F))
+        H_dot_ideal=ideal_height_rate(t, H0=system.H0, t_F=system.inputs.law.t_F),
+        law_state=np.array(Y[6:], dtype=float).T)
 
 
 __all__ = ["EntryTrim", "FlareHistory", "FlareInputs", "FlareResult", "FlareSystem", "STATUSES",

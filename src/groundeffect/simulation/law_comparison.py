@@ -37,6 +37,7 @@ DEFAULT_LAWS: tuple[tuple[str, str, dict], ...] = (
     ("scheduled tuned", "scheduled", {}),
     ("attitude tuned", "attitude", {}),
     ("lqr tuned", "lqr", {}),
+    ("lqi tuned", "lqi", {}),
 )
 
 
@@ -46,8 +47,9 @@ class LawComparisonRow:
     :data:`GLIDE_SWEEP` with ground effect; no_ge: without ground effect (law designed with
     it); no_ge_own: without, law built on the aircraft it flies; validation: on
     :data:`VALIDATION_CONDITIONS`; scaled: {factor: metrics on GLIDE_SWEEP with the height
-    derivatives x factor}. z: heights of the roots; roots: (n, 4) closed-loop roots per second
-    at each z; result_3deg: the 3 deg flare with ground effect (for the figures)."""
+    derivatives x factor}. z: heights of the roots; roots: (n, 4 + k) closed-loop roots per
+    second at each z (k: the law's internal states, 1 for lqi); result_3deg: the 3 deg flare
+    with ground effect (for the figures)."""
 
     label: str
     name: str
@@ -95,8 +97,8 @@ def summary_of(row: LawComparisonRow) -> dict:
 
 def closed_loop_roots_vs_height(law: FlareControlLaw, model, parameters: AircraftParameters,
                                 z) -> np.ndarray:
-    """(n, 4) closed-loop roots [1/s] of ``law`` linearised at each height of ``z`` on
-    ``model``'s derivatives (sorted by real part)."""
+    """(n, 4 + k) closed-loop roots [1/s] of ``law`` (k internal states) linearised at each
+    height of ``z`` on ``model``'s derivatives (sorted by real part)."""
     return np.array([build_closed_loop(model.derivatives_at(float(zz)), parameters, law)
                      .eigenvalues() / parameters.t_n for zz in z])
 

@@ -15,7 +15,9 @@ failure) costs :data:`FAILURE_COST`. The tuner minimises the mean over a set of 
 conditions (:data:`TUNING_CONDITIONS`: glide 2.5-4 deg, entry height 80-120 % of the tangent
 height, speed held by the autothrottle) with ``scipy.optimize.minimize`` (Nelder-Mead) over the
 logarithms of the law's tunable parameters. The conditions of one evaluation run in a process
-pool when ``workers > 1``.
+pool when ``workers > 1``. ``extra_cases`` adds other aircraft models the same law (designed
+on the first case's model) is flown on, e.g. the aircraft without ground effect: the cost is
+then the mean over every case and condition (a law tuned not to rely on the ground cushion).
 
 :data:`VALIDATION_CONDITIONS` are entry conditions the tuner never sees;
 :func:`scale_height_derivatives` gives the derivative table with the height derivatives
@@ -223,8 +225,9 @@ def mean_cost(metrics: list[FlareMetrics]) -> tuple[float, dict]:
 @dataclass(frozen=True)
 class TuningResult:
     """Outcome of :func:`tune_law`: the tuned law, its parameters, the mean cost and its terms
-    before and after, the number of cost evaluations (each one flare per condition), the wall
-    time [s], the workers, the optimiser's message and the per-condition metrics after."""
+    before and after, the number of cost evaluations (each one flare per condition and case),
+    the wall time [s], the workers, the optimiser's message and the per-condition metrics after
+    (the first case's conditions, then each extra case's)."""
 
     law: FlareControlLaw
     initial_parameters: dict
@@ -242,11 +245,12 @@ class TuningResult:
 
 def tune_law(law: FlareControlLaw, case: FlareCase, *, conditions=TUNING_CONDITIONS,
              max_evaluations: int = 120, workers: int = 1, xatol: float = 0.01,
-             fatol: float = 1e-3) -> TuningResult:
+             fatol: float = 1e-3, extra_cases: tuple = ()) -> TuningResult:
     """Minimise the mean cost of ``law`` over ``conditions`` by Nelder-Mead over the logs of
     its tunable parameters (initial simplex: each parameter x1.35), at most
     ``max_evaluations`` cost evaluations; ``workers`` > 1 runs each evaluation's flares in a
-    process pool."""
+    process pool. ``extra_cases``: further FlareCases flown at the same conditions, the cost
+    the mean over all (module docstring)."""
     from scipy.optimize import minimize
 
     if int(max_evaluations) < 1:
@@ -256,11 +260,18 @@ def tune_law(law: FlareControlLaw, case: FlareCase, *, conditions=TUNING_CONDITI
     conditions = tuple(conditions)
     if not conditions:
         raise InputError("the tuner needs at least one entry condition")
+    cases = (case, *tuple(extra_cases))
+    if not all(isinstance(c, FlareCase) for c in cases):
+        raise InputError("extra_cases must be FlareCase objects (the law flown on other models)")
     names = list(law.tunable())
     x0 = np.log([law.tunable()[n] for n in names])
     start = time.perf_counter()
-    pool = make_pool(law, case, workers) if int(workers) > 1 else None
+    pools = [make_pool(law, c, workers) if int(workers) > 1 else None for c in cases]
     n_eval = 0
+
+    def evaluate_all(candidate) -> list[FlareMetrics]:
+        return [m for c, pool in zip(cases, pools)
+                for m in evaluate_law(candidate, c, conditions, pool=pool)]
 
     def law_at(x):
         return law.with_tunable({n: float(math.exp(v)) for n, v in zip(names, x)})
@@ -274,19 +285,20 @@ def tune_law(law: FlareControlLaw, case: FlareCase, *, conditions=TUNING_CONDITI
             candidate = law_at(x)
         except InputError:
             return 10.0 * FAILURE_COST
-        return mean_cost(evaluate_law(candidate, case, conditions, pool=pool))[0]
+        return mean_cost(evaluate_all(candidate))[0]
 
     try:
-        initial = evaluate_law(law, case, conditions, pool=pool)
+        initial = evaluate_all(law)
         simplex = np.vstack([x0] + [x0 + 0.3 * e for e in np.eye(len(x0))])
         opt = minimize(objective, x0, method="Nelder-Mead",
                        options={"maxfev": int(max_evaluations), "initial_simplex": simplex,
                                 "xatol": xatol, "fatol": fatol})
         tuned = law_at(opt.x)
-        final = evaluate_law(tuned, case, conditions, pool=pool)
+        final = evaluate_all(tuned)
     finally:
-        if pool is not None:
-            pool.shutdown()
+        for pool in pools:
+            if pool is not None:
+                pool.shutdown()
     c0, t0 = mean_cost(initial)
     c1, t1 = mean_cost(final)
     if c1 > c0:                                  # never hand back a worse law
