@@ -19,16 +19,6 @@ from groundeffect.simulation.flare import FlareInputs, build_flare_system, simul
 
 
 @pytest.fixture(scope="module")
-def ge_model(paper_aircraft):
-    return build_coefficient_model(paper_aircraft.derivatives)
-
-
-@pytest.fixture(scope="module")
-def free_model(paper_aircraft):
-    return build_coefficient_model(paper_aircraft.derivatives, ground_effect=False)
-
-
-@pytest.fixture(scope="module")
 def laws(paper_aircraft, ge_model):
     return {name: make_law(name, parameters=paper_aircraft.parameters, model=ge_model)
             for name in LAW_NAMES}

@@ -24,16 +24,6 @@ from groundeffect.simulation.tuner import (GLIDE_SWEEP, VALIDATION_CONDITIONS, F
 
 
 @pytest.fixture(scope="module")
-def ge_model(paper_aircraft):
-    return build_coefficient_model(paper_aircraft.derivatives)
-
-
-@pytest.fixture(scope="module")
-def free_model(paper_aircraft):
-    return build_coefficient_model(paper_aircraft.derivatives, ground_effect=False)
-
-
-@pytest.fixture(scope="module")
 def lqi(paper_aircraft, ge_model):
     return design_lqi_law(PathReference(parameters=paper_aircraft.parameters, model=ge_model))
 
