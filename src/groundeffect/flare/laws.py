@@ -498,9 +498,9 @@ class LQIFlareLaw:
                               feedforward=self.feedforward)
 
 
-def design_lqi_law(reference: PathReference, *, H_scale: float = 0.205,
-                   H_dot_scale: float = 0.694, theta_scale: float = 0.0533,
-                   q_scale: float = 0.222, u_scale: float = 0.0304, I_scale: float = 0.3,
+def design_lqi_law(reference: PathReference, *, H_scale: float = 0.180,
+                   H_dot_scale: float = 2.31, theta_scale: float = 0.108,
+                   q_scale: float = 0.110, u_scale: float = 0.0253, I_scale: float = 0.275,
                    z_design=None, integral_limit: float = 0.3,
                    feedforward: bool = True) -> LQIFlareLaw:
     """LQI designs: :func:`design_lqr_law`'s, each on the plant augmented with the integral of

@@ -18,7 +18,7 @@ from typing import Sequence
 import numpy as np
 
 _COLORS = ("tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown",
-           "tab:olive", "tab:cyan")
+           "tab:olive", "tab:cyan", "tab:pink", "tab:gray")
 
 
 def _plt():

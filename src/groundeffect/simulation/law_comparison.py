@@ -29,7 +29,8 @@ from groundeffect.simulation.tuner import (GLIDE_SWEEP, VALIDATION_CONDITIONS, C
 
 #: The laws compared by default: (label, law name, tunable values). The tuned values are the
 #: outcome of ``groundeffect tune-flare --law NAME`` (docs/flare_laws.md); the paper's law also
-#: at its published gains.
+#: at its published gains; "+no GE": tuned with ``--also-no-ground-effect`` (the cost also over
+#: the flights without ground effect).
 DEFAULT_LAWS: tuple[tuple[str, str, dict], ...] = (
     ("paper V_R=0.03", "paper", {"V_R": 0.03, "T_v": 2.0}),
     ("paper V_R=0.08", "paper", {"V_R": 0.08, "T_v": 2.0}),
@@ -38,6 +39,10 @@ DEFAULT_LAWS: tuple[tuple[str, str, dict], ...] = (
     ("attitude tuned", "attitude", {}),
     ("lqr tuned", "lqr", {}),
     ("lqi tuned", "lqi", {}),
+    ("lqr tuned +no GE", "lqr", {"H_scale": 0.0333, "H_dot_scale": 1.16, "theta_scale": 0.0570,
+                                 "q_scale": 0.292, "u_scale": 0.0857}),
+    ("lqi tuned +no GE", "lqi", {"H_scale": 0.334, "H_dot_scale": 0.733, "theta_scale": 0.0612,
+                                 "q_scale": 0.224, "u_scale": 0.0511, "I_scale": 0.111}),
 )
 
 
