@@ -48,9 +48,10 @@ def test_lqi_is_a_law_with_state_and_the_others_are_not(paper_aircraft, ge_model
 
 def test_lqi_designs_equal_control_lqr_on_an_augmented_plant_built_here(paper_aircraft,
                                                                         ge_model, lqi):
-    """At three design heights: the plant with d xi/dtau = t_n dH/dt... = t_n c_bar dz appended
-    (xi in m s) and the weight (xi/I_scale)^2, solved by control.lqr, gives the law's five SI
-    gains, and control.lqr's closed-loop eigenvalues are those of build_closed_loop."""
+    """At three design heights: the plant with xi = int eH dt appended (xi in m s, so
+    d xi/dtau = t_n eH = t_n c_bar dz) and the weight (xi/I_scale)^2, solved by control.lqr,
+    gives the law's five SI gains, and control.lqr's closed-loop eigenvalues are those of
+    build_closed_loop."""
     control = pytest.importorskip("control", reason="python-control is the peer")
     p = paper_aircraft.parameters
     t_n, c = p.t_n, p.c_bar

@@ -98,7 +98,8 @@ def tune_flare_command(
                    "validation_cost": v_cost, "validation_terms": v_terms,
                    "validation": [_metrics_json(m) for m in validation]})
         return
-    typer.echo(f"tuned the {law} law {'with' if model.ground_effect else 'without'} ground "
+    where = "with and without" if extra else ("with" if model.ground_effect else "without")
+    typer.echo(f"tuned the {law} law {where} ground "
                f"effect: {result.n_evaluations} cost evaluations in {result.wall_time_s:.1f} s "
                f"({result.workers} worker{'s' if result.workers > 1 else ''}); "
                f"{result.message}")
