@@ -250,3 +250,22 @@ def test_lqi_on_scaled_height_derivatives_and_unseen_entries(paper_aircraft, ge_
         assert _worst(ms, "sink_rate_error") < 0.2 and _worst(ms, "distance_error") < 30.0
     ms = evaluate_law(lqi, FlareCase(parameters=p, model=ge_model), VALIDATION_CONDITIONS)
     assert _worst(ms, "sink_rate_error") < 0.2 and _worst(ms, "distance_error") < 30.0
+
+
+def test_clamp_stops_the_windup_in_flight(paper_aircraft, ge_model, free_model, lqi):
+    """Without ground effect the integrator must carry about 0.15 rad/s^2; with the clamp at
+    0.05 rad/s^2 it saturates: xi then stays within limit / min k_I over the heights flown,
+    which the unclamped integrator exceeds, and the flight still touches down."""
+    p = paper_aircraft.parameters
+
+    def fly(limit):
+        law = replace(lqi, integral_limit=limit)
+        return simulate_flare(FlareInputs(parameters=p, model=free_model, law=law,
+                                          glide_angle=math.radians(3.0)))
+
+    clamped, free = fly(0.05), fly(1e3)
+    assert clamped.touched_down and free.touched_down
+    k_min = min(lqi.integral_gain_at(H) for H in clamped.history.H)
+    bound = 0.05 / k_min
+    assert np.abs(clamped.history.law_state[:, 0]).max() <= bound * 1.001
+    assert np.abs(free.history.law_state[:, 0]).max() > 1.5 * bound
