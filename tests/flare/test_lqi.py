@@ -44,6 +44,10 @@ def test_lqi_is_a_law_with_state_and_the_others_are_not(paper_aircraft, ge_model
         assert law_state_size(law) == 0 and not isinstance(law, FlareLawWithState)
     cl = build_closed_loop(ge_model.derivatives_at(1.0), paper_aircraft.parameters, lqi)
     assert cl.A.shape == (5, 5) and cl.state_names[-1] == "int_eH_m_s"
+    pytest.importorskip("control", reason="python-control is the peer")
+    poles = np.sort_complex(cl.to_state_space().poles())
+    np.testing.assert_allclose(poles, np.sort_complex(cl.eigenvalues()),
+                               atol=1e-9 * np.abs(poles).max())
 
 
 def test_lqi_designs_equal_control_lqr_on_an_augmented_plant_built_here(paper_aircraft,
