@@ -29,7 +29,8 @@ from groundeffect.simulation.tuner import (GLIDE_SWEEP, VALIDATION_CONDITIONS, C
 
 #: The laws compared by default: (label, law name, tunable values). The tuned values are the
 #: outcome of ``groundeffect tune-flare --law NAME`` (docs/flare_laws.md); the paper's law also
-#: at its published gains.
+#: at its published gains; "+no GE": tuned with ``--also-no-ground-effect`` (the cost also over
+#: the flights without ground effect).
 DEFAULT_LAWS: tuple[tuple[str, str, dict], ...] = (
     ("paper V_R=0.03", "paper", {"V_R": 0.03, "T_v": 2.0}),
     ("paper V_R=0.08", "paper", {"V_R": 0.08, "T_v": 2.0}),
@@ -37,6 +38,11 @@ DEFAULT_LAWS: tuple[tuple[str, str, dict], ...] = (
     ("scheduled tuned", "scheduled", {}),
     ("attitude tuned", "attitude", {}),
     ("lqr tuned", "lqr", {}),
+    ("lqi tuned", "lqi", {}),
+    ("lqr tuned +no GE", "lqr", {"H_scale": 0.0333, "H_dot_scale": 1.16, "theta_scale": 0.0570,
+                                 "q_scale": 0.292, "u_scale": 0.0857}),
+    ("lqi tuned +no GE", "lqi", {"H_scale": 0.334, "H_dot_scale": 0.733, "theta_scale": 0.0612,
+                                 "q_scale": 0.224, "u_scale": 0.0511, "I_scale": 0.111}),
 )
 
 
@@ -46,8 +52,9 @@ class LawComparisonRow:
     :data:`GLIDE_SWEEP` with ground effect; no_ge: without ground effect (law designed with
     it); no_ge_own: without, law built on the aircraft it flies; validation: on
     :data:`VALIDATION_CONDITIONS`; scaled: {factor: metrics on GLIDE_SWEEP with the height
-    derivatives x factor}. z: heights of the roots; roots: (n, 4) closed-loop roots per second
-    at each z; result_3deg: the 3 deg flare with ground effect (for the figures)."""
+    derivatives x factor}. z: heights of the roots; roots: (n, 4 + k) closed-loop roots per
+    second at each z (k: the law's internal states, 1 for lqi); result_3deg: the 3 deg flare
+    with ground effect (for the figures)."""
 
     label: str
     name: str
@@ -95,8 +102,8 @@ def summary_of(row: LawComparisonRow) -> dict:
 
 def closed_loop_roots_vs_height(law: FlareControlLaw, model, parameters: AircraftParameters,
                                 z) -> np.ndarray:
-    """(n, 4) closed-loop roots [1/s] of ``law`` linearised at each height of ``z`` on
-    ``model``'s derivatives (sorted by real part)."""
+    """(n, 4 + k) closed-loop roots [1/s] of ``law`` (k internal states) linearised at each
+    height of ``z`` on ``model``'s derivatives (sorted by real part)."""
     return np.array([build_closed_loop(model.derivatives_at(float(zz)), parameters, law)
                      .eigenvalues() / parameters.t_n for zz in z])
 
