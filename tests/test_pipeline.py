@@ -379,3 +379,70 @@ def test_section_grid_moment_about_any_point_is_the_panel_solution_about_it():
         assert Cma[0, 0] == pytest.approx(direct.Cm_alpha, rel=1e-9)
         assert Cmz[0, 0] == pytest.approx(direct.Cm_z, rel=1e-9)
         assert direct.CL_z == pytest.approx(grid.CL_z[0, 0], rel=1e-12)
+
+
+class _Early:
+    """A stage's work started early: records when it started, finished or was cancelled."""
+
+    def __init__(self, log, done):
+        self.log = log
+        log.append(("start", sorted(done)))
+
+    def finish(self, done):
+        self.log.append(("finish", sorted(done)))
+        return StageOutput(data="early", summary="early ok")
+
+    def cancel(self):
+        self.log.append(("cancel",))
+
+
+def _early_stage(log, *, after=None):
+    """A stage that can start once stage ``after`` is done (at once if None)."""
+    def start(inputs, done):
+        return _Early(log, done) if after is None or after in done else None
+
+    def run(inputs, done):
+        log.append(("run", sorted(done)))
+        return StageOutput(data="late", summary="late ok")
+    return Stage("early", "early", run, start=start)
+
+
+def test_a_stage_with_start_begins_once_its_inputs_are_ready_and_finishes_at_its_turn(inputs):
+    log = []
+    result = run_pipeline(inputs, stages=[_figure_stage("a"), _figure_stage("b"),
+                                          _early_stage(log, after="a")])
+    assert log == [("start", ["a"]), ("finish", ["a", "b"])]      # started before stage b
+    assert result.outputs["early"].data == "early" and result.stages_ran()[-1] == "early"
+    log.clear()                                       # never ready early: it runs at its turn
+    run_pipeline(inputs, stages=[_figure_stage("a"), _early_stage(log, after="zz")])
+    assert log == [("run", ["a"])]
+    plt.close("all")
+
+
+def test_work_started_early_is_cancelled_when_an_earlier_stage_fails(inputs):
+    log = []
+    with pytest.raises(SolverError):
+        run_pipeline(inputs, stages=[_failing_stage(SolverError("no trim")), _early_stage(log)])
+    assert log == [("start", []), ("cancel",)]
+
+
+def test_flare_laws_stage_names_why_a_table_cannot_judge_the_flare(inputs):
+    import dataclasses
+
+    from groundeffect.derivatives.table import DerivativeTable
+    from groundeffect.pipeline.flare_laws import CLAIM_KEYS, stage_flare_laws
+    from groundeffect.report.html import flare_laws_json
+
+    table = inputs.aircraft.derivatives
+    keep = table.z >= 1.0
+    high = DerivativeTable(z=table.z[keep], columns={k: np.asarray(v)[keep] for k, v in
+                                                    table.columns.items()})
+    own = dataclasses.replace(inputs, aircraft=dataclasses.replace(inputs.aircraft,
+                                                                   derivatives=high),
+                              paper_aircraft=False)
+    out = stage_flare_laws(own, {})
+    assert out.data is None and not out.figures and "touchdown at z = 0.6" in out.summary
+    assert [c.key for c in out.claims] == list(CLAIM_KEYS)
+    assert all(c.holds is None and "cannot be judged" in c.note for c in out.claims)
+    result = run_pipeline(own, stages=[s for s in STAGES if s.name == "flare_laws"])
+    assert flare_laws_json(result) == {"judged": False, "reason": out.summary, "laws": []}

@@ -22,7 +22,11 @@ def test_report_on_own_craft_at_its_heights(run_cli, tmp_path, wig_boat):
                              str(tmp_path / "r"), "--json")
     assert code == 0, err
     d = json.loads(out)
-    assert [s["name"] for s in d["stages"]] == ["craft"]
+    assert [s["name"] for s in d["stages"]] == ["craft", "flare_laws"]
+    laws = d["flare_laws"]                   # compared on the craft's own table, not judged
+    assert laws["judged"] and len(laws["laws"]) == 6
+    assert {c["key"]: c["verdict"] for c in d["claims"]}["flare_law_soft_landing"] == \
+        "not judged"
     assert d["craft"]["heights"] == [10.0, 5.0, 2.0, 1.0, 0.5, 0.35]
     low = d["craft"]["answers"][-1]
     assert low["z"] == 0.35 and low["HS"] == pytest.approx(
@@ -44,11 +48,12 @@ def test_stage_lists():
     paper = make_inputs(None)
     assert report_stages(paper) == STAGES
     boat = make_inputs(BOAT)
-    assert [s.name for s in report_stages(boat)] == ["craft"]
+    assert [s.name for s in report_stages(boat)] == ["craft", "flare_laws"]
     assert [s.name for s in report_stages(boat, claims="paper")] == \
         ["craft"] + [s.name for s in STAGES]
-    assert [s.name for s in report_stages(boat, flare=True)][-1] == "flare"
+    assert [s.name for s in report_stages(boat, flare=True)][-2:] == ["flare", "flare_laws"]
     assert [s.name for s in report_stages(paper, claims="none")] == ["craft"]
+    assert [s.name for s in report_stages(boat, claims="none")] == ["craft"]
 
 
 def test_alpha_sweep_covers_the_trim(wig_boat):

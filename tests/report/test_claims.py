@@ -13,6 +13,12 @@ from groundeffect.report import claims as C
 
 NaN = math.nan
 
+
+def _law(sink_rate, distance, max_root_real, *, no_ge=NaN):
+    """A compared law's evidence for the flare_laws claims."""
+    return {"sink_rate": sink_rate, "distance": distance, "max_root_real": max_root_real,
+            "no_ge_sink_rate": no_ge, "no_ge_own_sink_rate": no_ge}
+
 #: For each claim: (evidence that holds, evidence that does not hold). The counterexamples sit
 #: just past each criterion's limit where it has one.
 CASES: dict[str, tuple[dict, dict]] = {
@@ -82,6 +88,19 @@ CASES: dict[str, tuple[dict, dict]] = {
     "flare_gain_oscillation": (
         {"V_R": (0.03, 0.08), "gamma_pp_deg": (1.67, 2.1), "z_P_unstable_top": (None, 10.0)},
         {"V_R": (0.03, 0.08), "gamma_pp_deg": (1.67, 1.8), "z_P_unstable_top": (None, 10.0)}),
+    # worst errors with ground effect [m/s, m], root real part [1/s], without ground effect
+    "flare_law_soft_landing": (
+        {"laws": {"paper": _law(1.04, 226.0, -0.145), "lqr": _law(0.199, 29.9, -0.8)}},
+        {"laws": {"paper": _law(1.04, 226.0, -0.145), "lqr": _law(0.201, 0.1, -0.8),
+                  "attitude": _law(0.01, 30.1, -0.6), "stiff": _law(0.0, 0.0, 0.001)}}),
+    "flare_law_without_ground_effect": (
+        {"laws": {"lqr": _law(0.0, 0.0, -0.8, no_ge=0.299),
+                  "paper": _law(1.0, 200.0, -0.1, no_ge=0.1)}},
+        {"laws": {"lqr": _law(0.0, 0.0, -0.8, no_ge=0.301),
+                  "paper": _law(1.0, 200.0, -0.1, no_ge=0.1)}}),
+    "flare_paper_law_misses": (
+        {"paper": {"V_R=0.03": _law(0.201, 10.0, -0.1), "V_R=0.08": _law(0.1, 30.1, 0.2)}},
+        {"paper": {"V_R=0.03": _law(1.04, 226.0, -0.1), "V_R=0.08": _law(0.2, 30.0, 0.2)}}),
     "vlm_hs_positive_near_ground": ({"z": [2.0, 1.0], "HS": [0.2, 0.38]},
                                     {"z": [2.0, 1.0], "HS": [0.2, -0.01]}),
     "vlm_trends": ({"z": [0.5, 1.0, 10.0], "CL_alpha": [4.3, 5.0, 5.8],
@@ -124,6 +143,8 @@ def test_check_holds_on_its_example_and_not_on_its_counterexample(key):
     ("hs_crossing_CL_1p3", {"sweeps": {}, "single_points": {"paper": (1.8, [0.16])}}),
     ("flare_ground_early_hard", {"t_free": 8.0, "sink_free": 0.9, "t_ground": NaN,
                                  "sink_ground": NaN}),
+    ("flare_law_soft_landing", {"laws": {}}),
+    ("flare_paper_law_misses", {"paper": {"V_R=0.03": _law(1.0, 200.0, -0.1)}}),
 ])
 def test_evidence_that_cannot_decide_is_not_judged(key, evidence):
     assert C.judge(key, **evidence).verdict == "not judged"

@@ -96,7 +96,7 @@ def report_command(
 
     from groundeffect.cli.common import parse_heights
     from groundeffect.pipeline import make_inputs, run_pipeline
-    from groundeffect.report.html import write_report
+    from groundeffect.report.html import flare_laws_json, write_report
 
     import dataclasses
 
@@ -146,6 +146,7 @@ def report_command(
                               "P_unstable_below_z": craft.data.P_unstable_below_z,
                               "answers": craft.data.rows(),
                               "warnings": list(craft.data.warnings)}),
+                   "flare_laws": flare_laws_json(result),
                    "figures": [f.key for f in result.figures],
                    "tables": [t.name for t in result.tables]})
         return

@@ -5,7 +5,9 @@ A configuration that is not the paper's aircraft gets the ``craft`` stage alone 
 trim, the c.g. band, the modes and the P-onset height vs height, the warnings); the paper's
 stages with their claims and flare run only for the paper's aircraft, or when asked
 (``claims="paper"`` or ``flare=True``; the flare stage needs the stages before it, so both run
-the whole default list after the craft stage). The paper's aircraft keeps the default list.
+the whole default list after the craft stage); the flare-law comparison (``flare_laws``) runs
+for every configuration but with ``claims="none"`` (the craft's answers alone), on the craft's
+table when it covers the flare. The paper's aircraft keeps the default list.
 """
 
 from __future__ import annotations
@@ -134,7 +136,8 @@ def report_stages(inputs, *, claims: str = "auto", flare: bool = False,
     stages = pipeline.STAGES  # read at call time (a test or a caller may replace it)
     if paper and claims == "auto":
         return stages
-    default = stages if claims == "paper" or flare else ()
+    laws = () if claims == "none" else tuple(s for s in stages if s.name == "flare_laws")
+    default = stages if claims == "paper" or flare else laws
     return (craft_stage(heights=heights, source=source, use_cache=use_cache),) + tuple(default)
 
 

@@ -15,6 +15,11 @@ claims as not judged; a stage that fails stops the run with its error.
 
 The stage list is data: :data:`STAGES` by default, any sequence of :class:`Stage` through
 ``run_pipeline(inputs, stages=...)`` (:func:`stages_named` picks some of the defaults).
+
+A stage may also have a ``start``: the runner calls it before each earlier stage until it
+returns a :class:`Started` (its inputs are ready), and the work then runs in other processes
+while the earlier stages run here; at the stage's turn ``Started.finish(done)`` waits for it and
+returns the output (the flare-law comparison: :mod:`groundeffect.pipeline.flare_laws`).
 """
 
 from __future__ import annotations
@@ -32,6 +37,7 @@ from groundeffect.files import read_bytes_file
 from groundeffect.pipeline.derivatives import stage_derivatives
 from groundeffect.pipeline.dynamics import stage_linear, stage_modes
 from groundeffect.pipeline.flare import stage_flare
+from groundeffect.pipeline.flare_laws import start_flare_laws, stage_flare_laws
 from groundeffect.pipeline.records import (ReportInputs, ReportOptions, StageOutput, retyped,
                                            same_table)
 from groundeffect.pipeline.root_loci import stage_root_loci
@@ -43,15 +49,27 @@ from groundeffect.report.figure_output import FigureOutput
 from groundeffect.report.tables import Table
 
 
+class Started(Protocol):
+    """A stage's work under way in other processes (:attr:`Stage.start`)."""
+
+    def finish(self, done: Mapping[str, StageOutput]) -> StageOutput: ...
+
+    def cancel(self) -> None: ...
+
+
 @dataclass(frozen=True)
 class Stage:
     """A pipeline stage: ``skip_reason(inputs)`` a reason not to run on this configuration, or
-    None; ``run(inputs, done)`` the computation, ``done`` the outputs of earlier stages."""
+    None; ``run(inputs, done)`` the computation, ``done`` the outputs of earlier stages.
+    ``start(inputs, done)``, if given: begin the work early in other processes, or None while
+    its inputs are not ready (module docstring); the output must equal ``run``'s."""
 
     name: str
     title: str
     run: Callable[[ReportInputs, Mapping[str, StageOutput]], StageOutput]
     skip_reason: Callable[[ReportInputs], Optional[str]] = lambda inputs: None
+    start: Optional[Callable[[ReportInputs, Mapping[str, StageOutput]],
+                             Optional[Started]]] = None
 
 
 @dataclass(frozen=True)
@@ -147,6 +165,8 @@ STAGES: tuple[Stage, ...] = (
     Stage("root_loci", "Root loci vs height and gain (Figs. 5-7, Table B2)", stage_root_loci),
     Stage("flare", "Flare simulations with and without ground effect (Eqs. 10-11, A1-A4)",
           stage_flare),
+    Stage("flare_laws", "Flare laws compared: a soft landing in ground effect (the paper's "
+          "closing question)", stage_flare_laws, start=start_flare_laws),
 )
 
 
@@ -178,31 +198,54 @@ def run_pipeline(inputs: ReportInputs, *, stages: Sequence[Stage] | None = None,
     from groundeffect import __version__
 
     stages = STAGES if stages is None else tuple(stages)
-    started = datetime.now(timezone.utc).isoformat(timespec="seconds")
+    started_utc = datetime.now(timezone.utc).isoformat(timespec="seconds")
     t_start = time.perf_counter()
     outputs: dict[str, StageOutput] = {}
     records: list[StageRecord] = []
-    for k, stage in enumerate(stages):
-        if progress is not None:
-            progress.stage_started(stage, k, len(stages))
-        t0 = time.perf_counter()
-        reason = stage.skip_reason(inputs)
-        if reason is not None:
-            record = StageRecord(stage.name, stage.title, "skipped", 0.0, reason)
-        else:
+    started: dict[str, Started] = {}
+    tried: set[str] = set()
+
+    def start_ready() -> None:
+        for s in stages:
+            if s.start is None or s.name in started or s.name in tried or s.name in outputs \
+                    or s.skip_reason(inputs) is not None:
+                continue
             try:
-                out = stage.run(inputs, dict(outputs))
-            except BaseException as exc:
-                _close_figures(outputs.values())
-                if isinstance(exc, GroundEffectError):
-                    raise retyped(exc, f"report stage '{stage.name}' failed: {exc}") from exc
-                raise
-            outputs[stage.name] = out
-            record = StageRecord(stage.name, stage.title, "ran", time.perf_counter() - t0,
-                                 out.summary)
-        records.append(record)
-        if progress is not None:
-            progress.stage_finished(record)
+                handle = s.start(inputs, dict(outputs))
+            except GroundEffectError:   # the stage fails at its turn, in run, with the stage name
+                tried.add(s.name)
+                continue
+            if handle is not None:
+                started[s.name] = handle
+
+    try:
+        for k, stage in enumerate(stages):
+            start_ready()
+            if progress is not None:
+                progress.stage_started(stage, k, len(stages))
+            t0 = time.perf_counter()
+            reason = stage.skip_reason(inputs)
+            if reason is not None:
+                record = StageRecord(stage.name, stage.title, "skipped", 0.0, reason)
+            else:
+                try:
+                    handle = started.pop(stage.name, None)
+                    out = (handle.finish(dict(outputs)) if handle is not None
+                           else stage.run(inputs, dict(outputs)))
+                except BaseException as exc:
+                    _close_figures(outputs.values())
+                    if isinstance(exc, GroundEffectError):
+                        raise retyped(exc, f"report stage '{stage.name}' failed: {exc}") from exc
+                    raise
+                outputs[stage.name] = out
+                record = StageRecord(stage.name, stage.title, "ran", time.perf_counter() - t0,
+                                     out.summary)
+            records.append(record)
+            if progress is not None:
+                progress.stage_finished(record)
+    finally:
+        for handle in started.values():
+            handle.cancel()
     return ReportResult(inputs=inputs, records=tuple(records), outputs=outputs,
-                        version=__version__, started_utc=started,
+                        version=__version__, started_utc=started_utc,
                         wall_s=time.perf_counter() - t_start)

@@ -128,6 +128,11 @@ EARLIER_FRACTION, HARDER_FACTOR = 0.20, 1.3
 OSCILLATION_FACTOR = 1.1
 DOWNWASH_DROP = 0.30
 ROUNDING = 1e-9
+#: Issue 10's bounds on a flare law: touchdown sink rate [m/s] and point [m] against the ideal
+#: with ground effect, sink rate [m/s] without it; the paper's gains V_R [rad/s^2/m] it is
+#: contrasted with (at T_v = 2 s).
+FLARE_SINK_TOL_M_S, FLARE_DISTANCE_TOL_M, FLARE_NO_GE_SINK_TOL_M_S = 0.2, 30.0, 0.3
+FLARE_PAPER_GAINS: tuple[float, ...] = (0.03, 0.08)
 
 
 # ----------------------------------------------------------------------------- checks
@@ -446,6 +451,60 @@ def check_wig_example(*, z: float, HS: float) -> Outcome:
     return Outcome(HS < 0, f"HS = {HS:.3f} at z = {z:g} (vortex lattice)")
 
 
+def _le(value, tol: float) -> bool:
+    return value is not None and math.isfinite(value) and value <= tol
+
+
+def _lands(v: Mapping[str, float]) -> bool:
+    """Within issue 10's ground-effect bounds (worst sink-rate and distance errors)."""
+    return _le(v["sink_rate"], FLARE_SINK_TOL_M_S) and _le(v["distance"], FLARE_DISTANCE_TOL_M)
+
+
+def _law_text(label: str, v: Mapping[str, float]) -> str:
+    return (f"{label}: |dV_S| <= {_f(v['sink_rate'])} m/s, |dx| <= {_f(v['distance'])} m, "
+            f"max Re(root) {_f(v['max_root_real'])} 1/s")
+
+
+def check_flare_soft_landing(*, laws: Mapping[str, Mapping[str, float]]) -> Outcome:
+    """``laws``: {label: {"sink_rate": worst |V_S - V_S,ideal| [m/s], "distance": worst
+    |x_td - x_td,ideal| [m], "max_root_real": largest real part of the closed-loop roots over
+    the heights [1/s], ...}} with ground effect over the glide sweep."""
+    if not laws:
+        return Outcome(None, "no law compared")
+    good = [k for k, v in laws.items() if _lands(v) and _le(v["max_root_real"], -ROUNDING)]
+    if good:
+        return Outcome(True, "; ".join(_law_text(k, laws[k]) for k in good))
+    best = min(laws, key=lambda k: (laws[k]["sink_rate"] / FLARE_SINK_TOL_M_S) ** 2
+               + (laws[k]["distance"] / FLARE_DISTANCE_TOL_M) ** 2
+               if math.isfinite(laws[k]["sink_rate"] + laws[k]["distance"]) else math.inf)
+    return Outcome(False, "no law meets the bounds with stable roots; closest "
+                   + _law_text(best, laws[best]))
+
+
+def check_flare_without_ground_effect(*, laws: Mapping[str, Mapping[str, float]]) -> Outcome:
+    """``laws`` as for :func:`check_flare_soft_landing`, with "no_ge_sink_rate": worst
+    |V_S - V_S,ideal| without ground effect, the law designed with it [m/s], and
+    "no_ge_own_sink_rate": the same, the law built on the aircraft without it."""
+    good = [k for k, v in laws.items() if _lands(v) and _le(v["max_root_real"], -ROUNDING)]
+    if not good:
+        return Outcome(False, "no law meets the ground-effect bounds")
+    text = "; ".join(f"{k}: |dV_S| <= {_f(laws[k]['no_ge_sink_rate'])} m/s (its own design "
+                     f"without ground effect: {_f(laws[k]['no_ge_own_sink_rate'])} m/s)"
+                     for k in good)
+    return Outcome(any(_le(laws[k]["no_ge_sink_rate"], FLARE_NO_GE_SINK_TOL_M_S)
+                       for k in good), text)
+
+
+def check_flare_paper_law_misses(*, paper: Mapping[str, Mapping[str, float]]) -> Outcome:
+    """``paper``: the paper's law at the gains of :data:`FLARE_PAPER_GAINS`, by label, as for
+    :func:`check_flare_soft_landing`."""
+    if len(paper) < len(FLARE_PAPER_GAINS):
+        return Outcome(None, "the paper's law at V_R = 0.03 and 0.08 is not among the laws")
+    return Outcome(not any(_lands(v) for v in paper.values()), "; ".join(
+        f"{k}: |dV_S| <= {_f(v['sink_rate'])} m/s, |dx| <= {_f(v['distance'])} m"
+        for k, v in paper.items()))
+
+
 # ----------------------------------------------------------------------------- inventory
 
 def _spec(key, source, statement, paper, criterion, reason, stage, scope, check) -> ClaimSpec:
@@ -605,6 +664,34 @@ INVENTORY: tuple[ClaimSpec, ...] = (
           "at the lowest, and the closed-loop P mode unstable up to a greater height",
           "a tenth beyond the solver's tolerance; P stability from the closed loop at each "
           "gain over the table's heights", "flare", PAPER_AIRCRAFT, check_gain_oscillation),
+    # --- flare laws (the paper's closing question; issue 10)
+    _spec("flare_law_soft_landing", "closing remarks",
+          "A flare law lands softly in ground effect: within 0.2 m/s of the ideal sink rate and "
+          "30 m of the ideal touchdown point at every glide angle 2.5-4 deg, with its "
+          "closed-loop roots stable at every height from the flare entry to touchdown",
+          "appropriate control laws for the flareout ... should be investigated in the future",
+          f"some compared law: worst |V_S - V_S,ideal| <= {FLARE_SINK_TOL_M_S:g} m/s and worst "
+          f"|x_td - x_td,ideal| <= {FLARE_DISTANCE_TOL_M:g} m over glide 2.5, 2.75, ..., 4 deg "
+          "(tangent entry) with ground effect, and every closed-loop root's real part < 0 at "
+          "60 heights from touchdown (z = 0.6) to the highest entry (z = 5.6)",
+          "the bounds of issue 10, which answers the paper's open question", "flare_laws",
+          PAPER_AIRCRAFT, check_flare_soft_landing),
+    _spec("flare_law_without_ground_effect", "closing remarks",
+          "The same law, designed with ground effect and flown without it, still lands within "
+          "0.3 m/s of the ideal sink rate (it does not work only because of the ground cushion)",
+          "(a law for flight near the ground must not rely on it)",
+          f"a law that meets flare_law_soft_landing: worst |V_S - V_S,ideal| <= "
+          f"{FLARE_NO_GE_SINK_TOL_M_S:g} m/s over the same glide angles without ground effect, "
+          "the law unchanged (its feedforward still expects the ground)",
+          "issue 10; flown unchanged, the model error is the whole ground effect", "flare_laws",
+          PAPER_AIRCRAFT, check_flare_without_ground_effect),
+    _spec("flare_paper_law_misses", "Fig. 10, closing remarks",
+          "The paper's law at V_R = 0.03 and at 0.08 (T_v = 2 s) does not land within those "
+          "bounds in ground effect", "deviation not satisfactory",
+          f"at each of the two gains: worst |V_S - V_S,ideal| > {FLARE_SINK_TOL_M_S:g} m/s or "
+          f"worst |x_td - x_td,ideal| > {FLARE_DISTANCE_TOL_M:g} m over the same glide angles",
+          "the contrast issue 10 asks for, on the same bounds", "flare_laws", PAPER_AIRCRAFT,
+          check_flare_paper_law_misses),
     # --- vortex lattice (Fig. 4, finite-wing effects)
     _spec("vlm_hs_positive_near_ground", "Table A1, Fig. 4",
           "At the trimmed C_L0 = 1.8 the configuration is unstable in height (HS > 0) near the "

@@ -21,6 +21,7 @@ from typing import Any
 
 from groundeffect.errors import InputError, OutputError
 from groundeffect.files import check_output_path, show_path, write_text
+from groundeffect.serialize import to_jsonable
 
 #: Tables longer than this are folded in a <details> element on the page.
 LONG_TABLE_ROWS = 30
@@ -143,6 +144,48 @@ def _craft_html(result) -> str:
             "paper</code> (its flare with <code>--flare</code>).</p>")
 
 
+def flare_laws_json(result) -> dict | None:
+    """The flare-law comparison for ``run.json`` and ``report --json``: None when its stage is
+    not in the run, ``judged`` False with the ``reason`` when it could not judge the flare."""
+    out = result.outputs.get("flare_laws") if hasattr(result, "outputs") else None
+    if out is None:
+        return None
+    if out.data is None:
+        return {"judged": False, "reason": out.summary, "laws": []}
+    return out.data.as_json()
+
+
+def _flare_laws_html(result) -> str:
+    """The flare-law comparison (the ``flare_laws`` stage:
+    :mod:`groundeffect.pipeline.flare_laws`), when that stage ran."""
+    out = result.outputs.get("flare_laws") if hasattr(result, "outputs") else None
+    if out is None:
+        return ""
+    head = ('<h2 id="flare-laws-section">Flare laws: a soft landing in ground effect</h2>'
+            "<p>The paper closes with the open question of a control law for the flare of an "
+            "aircraft that is unstable in the P mode near the ground. The laws of "
+            "<code>groundeffect flare-laws</code> (docs/flare_laws.md) are flown on this "
+            "aircraft's table: each designed with ground effect, then flown with it, without "
+            "it, on 12 unseen entries and with the height derivatives x0.8 and x1.2.</p>")
+    if out.data is None:
+        return head + f"<p>{_e(out.summary)}</p>"
+    rows = "".join(
+        f'<tr><td class="t">{_e(s["label"])}</td>' + "".join(_cell(s[k]) for k in (
+            "worst_sink_rate_error_m_s", "worst_distance_error_m", "peak_pitch_rate_deg_s",
+            "no_ge_worst_sink_rate_error_m_s", "no_ge_own_worst_sink_rate_error_m_s",
+            "max_root_real_per_s")) + "</tr>" for s in out.data.summaries)
+    verdicts = "".join(f"<li><b>{_e(c.verdict)}</b>: {_e(c.statement)} ({_e(c.computed)})</li>"
+                       for c in out.claims)
+    return (head + '<table id="flare-laws"><thead><tr><th class="t">law</th>'
+            "<th>worst |V_S - V_S,ideal| [m/s]</th><th>worst |x_td - x_td,ideal| [m]</th>"
+            "<th>peak |q| [deg/s]</th><th>no ground effect |dV_S| [m/s]</th>"
+            "<th>own design, no ground effect |dV_S| [m/s]</th>"
+            "<th>max Re(root) [1/s]</th></tr></thead><tbody>" + rows + "</tbody></table>"
+            f"<ul>{verdicts}</ul><p class=\"meta\">{_e(out.summary)}. Whole table: "
+            "<code>flare_laws</code>; figures <code>flare_laws_paths</code>, "
+            "<code>flare_laws_touchdown</code>, <code>flare_laws_roots</code>.</p>")
+
+
 def render_html(result, images: dict[str, bytes]) -> str:
     """The report page; ``images`` maps figure keys to PNG bytes (embedded as data URIs)."""
     inp = result.inputs
@@ -211,6 +254,7 @@ and JSON, every figure as PNG and SVG.</p>
 <h2 id="claims-section">The paper's claims, checked</h2>
 {own_note}
 {_claims_html(result.claims)}
+{_flare_laws_html(result)}
 <h2 id="stages-section">Stages</h2>
 {skipped_html}
 <table id="stages"><thead><tr><th class="t">stage</th><th class="t">what</th>
@@ -252,6 +296,7 @@ def run_info(result, files: list[str]) -> dict:
                     "summary": r.summary} for r in result.records],
         "claims": [c.as_dict() for c in result.claims],
         "claims_counts": result.claim_counts,
+        "flare_laws": to_jsonable(flare_laws_json(result)),
         "files": sorted(files),
     }
 

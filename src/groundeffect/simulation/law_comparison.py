@@ -21,11 +21,13 @@ from groundeffect.derivatives.table import DerivativeTable
 from groundeffect.dynamics.coefficients import build_coefficient_model
 from groundeffect.errors import InputError
 from groundeffect.flare.closed_loop import build_closed_loop
-from groundeffect.flare.law import FlareControlLaw, FlareLaw
+from groundeffect.flare.law import T_F_PAPER, FlareControlLaw, FlareLaw, tangent_entry_height
 from groundeffect.flare.laws import make_law
 from groundeffect.simulation.tuner import (GLIDE_SWEEP, VALIDATION_CONDITIONS, CostWeights,
-                                           FlareCase, FlareMetrics, evaluate_law,
-                                           scale_height_derivatives, simulate_condition)
+                                           FlareCase, FlareMetrics, forked_pool,
+                                           judge_condition, judge_result,
+                                           scale_height_derivatives, simulate_condition,
+                                           worker_state)
 
 #: The laws compared by default: (label, law name, tunable values). The tuned values are the
 #: outcome of ``groundeffect tune-flare --law NAME`` (docs/flare_laws.md); the paper's law also
@@ -101,42 +103,170 @@ def closed_loop_roots_vs_height(law: FlareControlLaw, model, parameters: Aircraf
                      .eigenvalues() / parameters.t_n for zz in z])
 
 
-def flare_law_comparison(parameters: AircraftParameters, table: DerivativeTable, *,
-                         laws=DEFAULT_LAWS, glides=GLIDE_SWEEP,
-                         validation=VALIDATION_CONDITIONS, factors=(0.8, 1.2),
-                         z=None) -> tuple[LawComparisonRow, ...]:
-    """Judge each law of ``laws`` ((label, name, values) as in :data:`DEFAULT_LAWS`) on the
-    aircraft ``parameters`` with derivative ``table`` (module docstring). ``z``: heights of the
-    roots (default 60 heights from the touchdown z = 0.6 to 5.6, the highest flare entry of
-    the tuner's conditions)."""
+def _same_law(a: FlareControlLaw, b: FlareControlLaw) -> bool:
+    """True when the two laws are equal as values (a law built without a design model, such as
+    the paper's, is the same on every model); False when they cannot be compared."""
+    try:
+        return type(a) is type(b) and bool(a == b)
+    except (ValueError, TypeError):   # fields holding arrays or models: not comparable
+        return False
+
+
+def _comparison_task(key) -> FlareMetrics:
+    """A pool task: the flare of law ``key[0]`` on case ``key[1]`` from condition ``key[2]``."""
+    state = worker_state()
+    law_key, case_key, condition = key
+    return judge_condition(state["laws"][law_key], state["cases"][case_key], condition)
+
+
+def flare_range_problem(parameters: AircraftParameters, table: DerivativeTable, *,
+                        conditions=GLIDE_SWEEP + VALIDATION_CONDITIONS,
+                        touchdown_height: float = 3.0, t_F: float = T_F_PAPER
+                        ) -> str | None:
+    """Why the comparison cannot judge the flare on this aircraft and table (None: it can).
+    The flares run from the highest entry of ``conditions`` (H0 = factor t_F V0 sin(glide))
+    down to ``touchdown_height`` [m]; both must lie inside the table's heights z = H/c_bar."""
+    p = parameters
+    z_td = touchdown_height / p.c_bar
+    z_entry = max(c.height_factor * tangent_entry_height(V0=p.V_0, glide_angle=c.glide_angle,
+                                                         t_F=t_F) for c in conditions) / p.c_bar
+    if z_td < table.z_min or z_entry > table.z_max:
+        return (f"the flares run from z = {z_entry:.3g} (the highest entry, H = "
+                f"{z_entry * p.c_bar:.3g} m) to the touchdown at z = {z_td:.3g} (H = "
+                f"{touchdown_height:g} m), outside the derivative table's z = "
+                f"{table.z_min:g} .. {table.z_max:g}; give the table heights that cover them")
+    return None
+
+
+class PendingComparison:
+    """A comparison under way (:func:`start_flare_law_comparison`): its flares fly in a pool of
+    forked processes while the caller does other work; :meth:`result` waits for them and
+    returns the rows, :meth:`cancel` drops them. Serial when made with one worker (then
+    :meth:`result` does all the work)."""
+
+    def __init__(self, parameters, ge, plan, built, cases, keys, kept_keys, zs, workers):
+        self._parameters, self._ge, self._plan = parameters, ge, plan
+        self._built, self._cases, self._keys, self._kept_keys = built, cases, keys, kept_keys
+        self._zs = zs
+        self._pool, self._pending, self._rows = None, None, None
+        if workers > 1 and len(keys) > 1:
+            self._pool = forked_pool(workers, laws=built, cases=cases)
+            try:
+                self._pending = self._pool.map(_comparison_task, keys,
+                                               chunksize=max(1, len(keys) // (8 * workers)))
+            except BaseException:
+                self.cancel()
+                raise
+
+    @property
+    def n_flights(self) -> int:
+        """The distinct flares this comparison flies."""
+        return len(self._keys) + len(self._kept_keys)
+
+    def cancel(self) -> None:
+        """Stop the pool (pending flares are dropped); harmless after :meth:`result`."""
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+
+    def result(self) -> tuple[LawComparisonRow, ...]:
+        """The rows, one per law (waits for the pool)."""
+        if self._rows is not None:
+            return self._rows
+        built, cases, ge, p, zs = self._built, self._cases, self._ge, self._parameters, self._zs
+        try:
+            # The 3 deg flares with ground effect are kept whole (for the figures) and the
+            # roots computed here, while the pool flies the rest.
+            kept = {key: simulate_condition(built[key[0]], cases["ge"], key[2])
+                    for key in self._kept_keys}
+            roots = {k: closed_loop_roots_vs_height(built[(k, "ge")], ge, p, zs)
+                     for k in range(len(self._plan))}
+            if self._pending is not None:
+                done = dict(zip(self._keys, self._pending))
+            else:
+                done = {key: judge_condition(built[key[0]], cases[key[1]], key[2])
+                        for key in self._keys}
+        finally:
+            self.cancel()
+        done.update({key: judge_result(r, cases[key[1]], key[2]) for key, r in kept.items()})
+        rows = []
+        for k, (label, name, law, sets) in enumerate(self._plan):
+            three = [x for x in self._kept_keys if x[0] == (k, "ge")]
+            rows.append(LawComparisonRow(
+                label=label, name=name, parameters=dict(law.tunable()),
+                glide=tuple(done[x] for x in sets["glide"]),
+                no_ge=tuple(done[x] for x in sets["no_ge"]),
+                no_ge_own=tuple(done[x] for x in sets["no_ge_own"]),
+                validation=tuple(done[x] for x in sets["validation"]),
+                scaled={f: tuple(done[x] for x in v) for f, v in sets["scaled"].items()},
+                z=zs, roots=roots[k], result_3deg=kept[three[0]] if three else None))
+        self._rows = tuple(rows)
+        return self._rows
+
+
+def start_flare_law_comparison(parameters: AircraftParameters, table: DerivativeTable, *,
+                               laws=DEFAULT_LAWS, glides=GLIDE_SWEEP,
+                               validation=VALIDATION_CONDITIONS, factors=(0.8, 1.2),
+                               z=None, workers: int = 1) -> PendingComparison:
+    """Build the laws and start :func:`flare_law_comparison` (same arguments) in ``workers``
+    forked processes; the caller gets the rows from the returned handle's ``result()``."""
     if not isinstance(table, DerivativeTable):
         raise InputError("flare_law_comparison needs a DerivativeTable (aircraft.derivatives or "
                          "derivative_table(aircraft, source=...))")
+    if int(workers) < 1:
+        raise InputError(f"workers = {workers} must be >= 1")
     ge = build_coefficient_model(table)
     free = build_coefficient_model(table, ground_effect=False)
     zs = np.geomspace(max(0.6, ge.z_min), min(5.6, ge.z_max), 60) if z is None \
         else np.asarray(z, dtype=float)
     weights = CostWeights()
-    case_ge = FlareCase(parameters=parameters, model=ge, weights=weights)
-    case_free = FlareCase(parameters=parameters, model=free, weights=weights)
-    scaled_cases = {f: FlareCase(parameters=parameters, weights=weights,
-                                 model=build_coefficient_model(scale_height_derivatives(table, f)))
-                    for f in factors}
-    rows = []
-    for label, name, values in laws:
+    cases = {"ge": FlareCase(parameters=parameters, model=ge, weights=weights),
+             "free": FlareCase(parameters=parameters, model=free, weights=weights)}
+    for f in factors:
+        cases[f"x{f:g}"] = FlareCase(parameters=parameters, weights=weights,
+                                     model=build_coefficient_model(
+                                         scale_height_derivatives(table, f)))
+    glides, validation = tuple(glides), tuple(validation)
+    three = [c for c in glides if abs(math.degrees(c.glide_angle) - 3.0) < 1e-9]
+    built, plan = {}, []
+    for k, (label, name, values) in enumerate(laws):
         law = make_law(name, parameters=parameters, model=ge, **values)
         own = make_law(name, parameters=parameters, model=free, **law.tunable())
-        three = [c for c in glides if abs(math.degrees(c.glide_angle) - 3.0) < 1e-9]
-        rows.append(LawComparisonRow(
-            label=label, name=name, parameters=dict(law.tunable()),
-            glide=tuple(evaluate_law(law, case_ge, glides)),
-            no_ge=tuple(evaluate_law(law, case_free, glides)),
-            no_ge_own=tuple(evaluate_law(own, case_free, glides)),
-            validation=tuple(evaluate_law(law, case_ge, validation)),
-            scaled={f: tuple(evaluate_law(law, c, glides)) for f, c in scaled_cases.items()},
-            z=zs, roots=closed_loop_roots_vs_height(law, ge, parameters, zs),
-            result_3deg=simulate_condition(law, case_ge, three[0]) if three else None))
-    return tuple(rows)
+        built[(k, "ge")] = law
+        own_key = (k, "ge") if _same_law(law, own) else (k, "own")
+        built.setdefault(own_key, own)
+        sets = {"glide": [((k, "ge"), "ge", c) for c in glides],
+                "no_ge": [((k, "ge"), "free", c) for c in glides],
+                "no_ge_own": [(own_key, "free", c) for c in glides],
+                "validation": [((k, "ge"), "ge", c) for c in validation],
+                "scaled": {f: [((k, "ge"), f"x{f:g}", c) for c in glides] for f in factors}}
+        plan.append((label, name, law, sets))
+    kept_keys = [((k, "ge"), "ge", three[0]) for k in range(len(plan))] if three else []
+    keys = list(dict.fromkeys(
+        key for *_, sets in plan
+        for key in [*sets["glide"], *sets["no_ge"], *sets["no_ge_own"], *sets["validation"],
+                    *(x for v in sets["scaled"].values() for x in v)]
+        if key not in kept_keys))
+    return PendingComparison(parameters, ge, plan, built, cases, keys, kept_keys, zs,
+                             int(workers))
+
+
+def flare_law_comparison(parameters: AircraftParameters, table: DerivativeTable, *,
+                         laws=DEFAULT_LAWS, glides=GLIDE_SWEEP,
+                         validation=VALIDATION_CONDITIONS, factors=(0.8, 1.2),
+                         z=None, workers: int = 1) -> tuple[LawComparisonRow, ...]:
+    """Judge each law of ``laws`` ((label, name, values) as in :data:`DEFAULT_LAWS`) on the
+    aircraft ``parameters`` with derivative ``table`` (module docstring). ``z``: heights of the
+    roots (default 60 heights from the touchdown z = 0.6 to 5.6, the highest flare entry of
+    the tuner's conditions). ``workers`` > 1 flies the flares in that many forked processes
+    (:func:`~groundeffect.simulation.tuner.forked_pool`); the numbers do not depend on it.
+
+    Each distinct flare is flown once: an entry condition in both the glide sweep and the
+    unseen set, and the own-design run of a law that has no design model (it equals the
+    ground-effect design run), are shared."""
+    return start_flare_law_comparison(parameters, table, laws=laws, glides=glides,
+                                      validation=validation, factors=factors, z=z,
+                                      workers=workers).result()
 
 
 def paper_law_tracking_limit(parameters: AircraftParameters, table: DerivativeTable, *,
@@ -158,5 +288,6 @@ def paper_law_tracking_limit(parameters: AircraftParameters, table: DerivativeTa
             "steady_height_error_m": accel / V_R if V_R > 0 else math.inf, "roots_per_s": roots}
 
 
-__all__ = ["DEFAULT_LAWS", "LawComparisonRow", "closed_loop_roots_vs_height",
-           "flare_law_comparison", "paper_law_tracking_limit", "summary_of"]
+__all__ = ["DEFAULT_LAWS", "LawComparisonRow", "PendingComparison",
+           "closed_loop_roots_vs_height", "flare_law_comparison", "flare_range_problem",
+           "paper_law_tracking_limit", "start_flare_law_comparison", "summary_of"]

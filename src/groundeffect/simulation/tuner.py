@@ -170,35 +170,56 @@ def simulate_condition(law: FlareControlLaw, case: FlareCase, condition: EntryCo
                                       atol=case.atol))
 
 
-def _judge(law: FlareControlLaw, case: FlareCase, condition: EntryCondition) -> FlareMetrics:
-    result = simulate_condition(law, case, condition)
+def judge_condition(law: FlareControlLaw, case: FlareCase,
+                    condition: EntryCondition) -> FlareMetrics:
+    """The metrics of the flare of ``law`` from ``condition``."""
+    return judge_result(simulate_condition(law, case, condition), case, condition)
+
+
+def judge_result(result, case: FlareCase, condition: EntryCondition) -> FlareMetrics:
+    """The metrics of a flare flown by :func:`simulate_condition` on ``case``."""
     return flare_metrics(result, condition=condition, weights=case.weights,
                          target_sink_rate=case.target_sink_rate)
 
 
-# A pool worker's base law and case, set once per worker process by _worker_init (the tables'
-# interpolant caches do not pickle, so they reach the workers by fork, never per task).
+
+# A pool worker's state (e.g. the base law and case), set once per worker process by
+# _worker_init (the tables' interpolant caches do not pickle, so they reach the workers by fork,
+# never per task).
 _WORKER: dict = {}
 
 
-def _worker_init(law: FlareControlLaw, case: FlareCase) -> None:
-    _WORKER["law"], _WORKER["case"] = law, case
+def _worker_init(state: dict) -> None:
+    _WORKER.clear()
+    _WORKER.update(state)
+
+
+def worker_state() -> dict:
+    """In a task of a :func:`forked_pool`: the ``state`` the pool was made with."""
+    return _WORKER
 
 
 def _worker_judge(args) -> FlareMetrics:
     values, condition = args
     law = _WORKER["law"].with_tunable(values)
-    return _judge(law, _WORKER["case"], condition)
+    return judge_condition(law, _WORKER["case"], condition)
+
+
+def forked_pool(workers: int, **state) -> ProcessPoolExecutor:
+    """A pool of ``workers`` forked processes, each holding ``state`` (laws, cases: objects
+    that reach the workers by fork, never pickled per task); a task reads it with
+    :func:`worker_state`."""
+    import multiprocessing
+
+    return ProcessPoolExecutor(max_workers=int(workers),
+                               mp_context=multiprocessing.get_context("fork"),
+                               initializer=_worker_init, initargs=(state,))
 
 
 def make_pool(law: FlareControlLaw, case: FlareCase, workers: int) -> ProcessPoolExecutor:
     """A pool of ``workers`` forked processes that hold ``law`` and ``case``; tasks send only
     the law's tunable values and the entry condition."""
-    import multiprocessing
-
-    return ProcessPoolExecutor(max_workers=int(workers),
-                               mp_context=multiprocessing.get_context("fork"),
-                               initializer=_worker_init, initargs=(law, case))
+    return forked_pool(workers, law=law, case=case)
 
 
 def evaluate_law(law: FlareControlLaw, case: FlareCase, conditions, *,
@@ -206,7 +227,7 @@ def evaluate_law(law: FlareControlLaw, case: FlareCase, conditions, *,
     """The metrics of ``law`` at every condition; in ``pool`` (from :func:`make_pool` with a
     law of the same type and structure) if given."""
     if pool is None:
-        return [_judge(law, case, c) for c in conditions]
+        return [judge_condition(law, case, c) for c in conditions]
     values = dict(law.tunable())
     return list(pool.map(_worker_judge, [(values, c) for c in conditions]))
 
@@ -311,5 +332,6 @@ def scale_height_derivatives(table: DerivativeTable, factor: float) -> Derivativ
 
 __all__ = ["COST_SCALES", "FAILURE_COST", "GLIDE_SWEEP", "TUNING_CONDITIONS",
            "VALIDATION_CONDITIONS", "CostWeights", "EntryCondition", "FlareCase",
-           "FlareMetrics", "TuningResult", "evaluate_law", "flare_metrics", "mean_cost",
-           "scale_height_derivatives", "simulate_condition", "tune_law"]
+           "FlareMetrics", "TuningResult", "evaluate_law", "flare_metrics", "forked_pool",
+           "judge_condition", "judge_result", "make_pool", "mean_cost",
+           "scale_height_derivatives", "simulate_condition", "tune_law", "worker_state"]

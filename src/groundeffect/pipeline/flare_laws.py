@@ -1,0 +1,207 @@
+"""Stage ``flare_laws``: the flare laws compared (the paper's closing question, issue 10):
+touchdown against the ideal across glide angles 2.5-4 deg with and without ground effect, on
+unseen entries and on tables with the height derivatives x0.8 and x1.2, and the closed-loop roots
+vs height (:func:`groundeffect.simulation.law_comparison.flare_law_comparison`); the table, the
+three figures of ``groundeffect flare-laws`` and the claims that answer the question.
+
+The comparison needs only the derivative table, so :func:`start_flare_laws` starts it in a pool
+of forked processes as soon as the table is known (for a configuration with a ``[derivatives]``
+table: before the first stage) and the other stages run meanwhile; :func:`stage_flare_laws` is the
+same work in one go. A configuration whose table does not reach from the touchdown to the
+highest flare entry gets no comparison, and its claims are not judged, with the reason.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import dataclass
+from typing import Mapping, Optional
+
+from groundeffect.pipeline.records import ReportInputs, StageOutput
+from groundeffect.report import claims as C
+from groundeffect.report.figure_output import FigureOutput
+
+#: The claims this stage judges.
+CLAIM_KEYS = ("flare_law_soft_landing", "flare_law_without_ground_effect",
+              "flare_paper_law_misses")
+
+
+@dataclass(frozen=True)
+class FlareLawComparison:
+    """The comparison of the report: ``rows`` (:class:`LawComparisonRow`, one per law),
+    ``summaries`` (their :func:`summary_of` dicts, the table's and JSON's numbers), the
+    table's source, the number of flares flown, the workers and the comparison's wall time
+    [s] from its start (it overlaps earlier stages when started early)."""
+
+    rows: tuple
+    summaries: tuple[dict, ...]
+    table_source: str
+    n_flares: int
+    n_flights: int
+    workers: int
+    wall_s: float
+
+    def as_json(self) -> dict:
+        """What ``report --json`` and ``run.json`` record (``laws``: the summaries)."""
+        return {"judged": True, "table_source": self.table_source, "n_flares": self.n_flares,
+                "n_flights": self.n_flights, "workers": self.workers, "wall_s": self.wall_s,
+                "laws": [dict(s) for s in self.summaries]}
+
+
+def comparison_workers() -> int:
+    """Processes for the comparison's flares: 2 where the platform forks and has 2+ cores."""
+    import multiprocessing
+
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        cores = os.cpu_count() or 1
+    return 2 if cores >= 2 and "fork" in multiprocessing.get_all_start_methods() else 1
+
+
+def _table(inputs: ReportInputs, done: Mapping[str, StageOutput]):
+    """The derivative table the flare runs on (the one the dynamics stages use), or None
+    while no stage has made it yet."""
+    if inputs.aircraft.derivatives is not None:
+        return inputs.aircraft.derivatives
+    if "derivatives" in done:
+        return done["derivatives"].data
+    if "craft" in done:
+        return done["craft"].data.craft.table
+    return None
+
+
+class _Started:
+    """The comparison under way (the pipeline's ``Started``)."""
+
+    def __init__(self, inputs: ReportInputs, table, workers: int) -> None:
+        from groundeffect.simulation.law_comparison import (flare_range_problem,
+                                                            start_flare_law_comparison)
+
+        self._inputs, self._table, self._workers = inputs, table, workers
+        self._t0 = time.perf_counter()
+        self._problem = flare_range_problem(inputs.aircraft.parameters, table)
+        self._pending = (None if self._problem is not None else
+                         start_flare_law_comparison(inputs.aircraft.parameters, table,
+                                                    workers=workers))
+
+    def cancel(self) -> None:
+        if self._pending is not None:
+            self._pending.cancel()
+
+    def finish(self, done: Mapping[str, StageOutput]) -> StageOutput:
+        if self._problem is not None:
+            return _not_judged(f"the flare cannot be judged on this aircraft: {self._problem}")
+        rows = self._pending.result()
+        return _output(self._inputs, rows, table=self._table, workers=self._workers,
+                       n_flights=self._pending.n_flights, wall_s=time.perf_counter() - self._t0)
+
+
+def start_flare_laws(inputs: ReportInputs, done: Mapping[str, StageOutput]
+                     ) -> Optional[_Started]:
+    """Start the comparison in :func:`comparison_workers` processes once the table is known
+    (None before)."""
+    table = _table(inputs, done)
+    return None if table is None else _Started(inputs, table, comparison_workers())
+
+
+def stage_flare_laws(inputs: ReportInputs, done: Mapping[str, StageOutput]) -> StageOutput:
+    """The comparison in one go (module docstring)."""
+    table = _table(inputs, done)
+    if table is None:
+        return _not_judged("no derivative table in this run (the derivatives or craft stage "
+                           "makes it)")
+    return _Started(inputs, table, comparison_workers()).finish(done)
+
+
+def _not_judged(reason: str) -> StageOutput:
+    return StageOutput(data=None, summary=f"not judged: {reason}",
+                       claims=tuple(C.not_judged(k, reason) for k in CLAIM_KEYS))
+
+
+def _evidence(summaries) -> dict:
+    """The claims' evidence: per law its worst errors and largest root real part; the paper's
+    law at its published gains apart."""
+    laws = {s["label"]: {"sink_rate": s["worst_sink_rate_error_m_s"],
+                         "distance": s["worst_distance_error_m"],
+                         "max_root_real": s["max_root_real_per_s"],
+                         "no_ge_sink_rate": s["no_ge_worst_sink_rate_error_m_s"],
+                         "no_ge_own_sink_rate": s["no_ge_own_worst_sink_rate_error_m_s"]}
+            for s in summaries}
+    paper = {s["label"]: laws[s["label"]] for s in summaries if s["law"] == "paper"
+             and s["parameters"].get("T_v") == 2.0
+             and s["parameters"].get("V_R") in C.FLARE_PAPER_GAINS}
+    return {"laws": laws, "paper": paper}
+
+
+def _output(inputs: ReportInputs, rows, *, table, workers: int, n_flights: int,
+            wall_s: float) -> StageOutput:
+    from groundeffect.report import tables
+    from groundeffect.report.figures_flare_laws import (plot_flare_law_paths,
+                                                        plot_roots_vs_height,
+                                                        plot_touchdown_vs_glide)
+    from groundeffect.simulation.law_comparison import summary_of
+
+    summaries = tuple(summary_of(r) for r in rows)
+    n_flares = sum(len(r.glide) + len(r.no_ge) + len(r.no_ge_own) + len(r.validation)
+                   + sum(len(v) for v in r.scaled.values()) for r in rows)
+    data = FlareLawComparison(rows=tuple(rows), summaries=summaries,
+                              table_source=table.source or "configuration", n_flares=n_flares,
+                              n_flights=n_flights, workers=workers, wall_s=wall_s)
+    ctx = inputs.claim_context
+    ev = _evidence(summaries)
+    claims = (
+        C.judge_in("flare_law_soft_landing", ctx, lambda: {"laws": ev["laws"]}),
+        C.judge_in("flare_law_without_ground_effect", ctx, lambda: {"laws": ev["laws"]}),
+        C.judge_in("flare_paper_law_misses", ctx, lambda: {"paper": ev["paper"]}),
+    )
+    records = [{k: v for k, v in s.items() if k not in ("parameters", "sink_rate_m_s")}
+               | {"parameters": ", ".join(f"{n}={v:.4g}" for n, v in s["parameters"].items())}
+               for s in summaries]
+    table_out = tables.records_table(
+        records, name="flare_laws", title="Flare laws compared (touchdown against the ideal, "
+                                          "closed-loop roots vs height)",
+        note="worst over glide 2.5-4 deg at the tangent entry with ground effect unless "
+             "named: no_ge = without ground effect, law designed with it; no_ge_own = law "
+             "built on the aircraft without ground effect; validation = 12 entries never used "
+             "for tuning; height_derivatives_xF = C_Lz, C_Dz, C_mz x F; sink-rate errors "
+             "against the ideal touchdown sink rate [m/s], distance errors against the ideal "
+             "touchdown point [m], max_root_real_per_s over 60 heights from touchdown to the "
+             "highest entry; the tuned gains are those tuned on the paper's aircraft "
+             "(docs/flare_laws.md)")
+    best = min(summaries, key=lambda s: (s["worst_sink_rate_error_m_s"] / 0.2) ** 2
+               + (s["worst_distance_error_m"] / 30.0) ** 2)
+    summary = (f"{len(rows)} laws, {n_flights} flares ({workers} process"
+               f"{'es' if workers > 1 else ''}, {wall_s:.1f} s from its start); best "
+               f"{best['label']}: worst |dV_S| {best['worst_sink_rate_error_m_s']:.3f} m/s, "
+               f"|dx| {best['worst_distance_error_m']:.1f} m, max Re(root) "
+               f"{best['max_root_real_per_s']:.3f} 1/s")
+    checks = C.verdicts(claims, CLAIM_KEYS)
+    figures = (
+        FigureOutput(key="flare_laws_paths", paper_figure=None,
+                     title="Flare laws with ground effect, 3 deg glide, against the ideal",
+                     figure=plot_flare_law_paths(rows),
+                     shows="Height vs distance, vertical speed and pitch attitude vs time of "
+                           "each law's 3 deg flare with ground effect, and the ideal flare.",
+                     checks=checks),
+        FigureOutput(key="flare_laws_touchdown", paper_figure=None,
+                     title="Flare laws: touchdown sink rate and point vs glide angle",
+                     figure=plot_touchdown_vs_glide(rows),
+                     shows="Touchdown sink rate (with ground effect solid, without dashed, law "
+                           "designed with it) and touchdown-point error vs glide angle, with "
+                           "the +-0.2 m/s and +-30 m bands.",
+                     checks=checks),
+        FigureOutput(key="flare_laws_roots", paper_figure=None,
+                     title="Flare laws: closed-loop roots vs height",
+                     figure=plot_roots_vs_height(rows),
+                     shows="The largest real part of each law's closed-loop roots vs height "
+                           "from touchdown to the highest entry, and the roots in the s-plane.",
+                     checks=checks),
+    )
+    return StageOutput(data=data, summary=summary, figures=figures, tables=(table_out,),
+                       claims=claims)
+
+
+__all__ = ["CLAIM_KEYS", "FlareLawComparison", "comparison_workers", "stage_flare_laws",
+           "start_flare_laws"]
