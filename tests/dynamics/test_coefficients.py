@@ -127,3 +127,19 @@ def test_rejects_what_is_not_a_table():
     with pytest.raises(InputError, match="alpha_ref must be finite"):
         from groundeffect.config import load_aircraft
         build_coefficient_model(load_aircraft().derivatives, alpha_ref=float("nan"))
+
+
+def test_the_last_height_memo_never_returns_another_heights_values(paper_aircraft):
+    """One spline call serves repeated asks at one height; interleaved heights each get their
+    own values, bit for bit those of a model that never saw the others."""
+    from groundeffect.dynamics.coefficients import build_coefficient_model
+
+    table = paper_aircraft.derivatives
+    model = build_coefficient_model(table)
+    heights = [1.0, 1.0, 0.7, 1.0, 0.7, 0.7, 3.3, 1.0]
+    got = [(model.lift_drag(0.1, z), model.pitching_moment(0.1, z, 0.01, 0.02),
+            model.trim(z).Cm_0) for z in heights]
+    for z, g in zip(heights, got):
+        fresh = build_coefficient_model(table)
+        assert g == (fresh.lift_drag(0.1, z), fresh.pitching_moment(0.1, z, 0.01, 0.02),
+                     fresh.trim(z).Cm_0)

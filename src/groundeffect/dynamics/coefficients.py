@@ -78,11 +78,15 @@ class TableCoefficientModel:
     slopes: np.ndarray = field(repr=False)          # d/d(ln z) of the columns
     _spline: CubicHermiteSpline = field(init=False, repr=False, compare=False)
     _top: np.ndarray = field(init=False, repr=False, compare=False)
+    # (z, columns) of the last evaluation: one right-hand side of the flare asks for the same
+    # height 3-4 times (thrust, lift and drag, moment, the stall event), one spline call serves
+    _last: tuple = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "_spline", CubicHermiteSpline(self.s_grid, self.values,
                                                                self.slopes, extrapolate=False))
         object.__setattr__(self, "_top", np.array(self.values[-1], dtype=float))
+        object.__setattr__(self, "_last", (math.nan, self._top))
 
     # ----------------------------------------------------------------- height functions
     @property
@@ -96,11 +100,17 @@ class TableCoefficientModel:
         return self.table.z_max
 
     def _columns_at(self, z: float) -> np.ndarray:
+        """The columns at height z (read only: the array is shared with later calls)."""
         if not self.ground_effect:
             return self._top
+        last = self._last
+        if z == last[0]:
+            return last[1]
         s = math.log(min(max(z, self.z_min), self.z_max)) if z > 0 else math.log(self.z_min)
         s = min(max(s, float(self.s_grid[0])), float(self.s_grid[-1]))
-        return self._spline(s)
+        columns = self._spline(s)
+        object.__setattr__(self, "_last", (z, columns))
+        return columns
 
     def trim(self, z: float) -> TrimPoint:
         """The trim line at height z (held at the edges outside the table)."""
