@@ -4,9 +4,11 @@ Run:  python benchmarks/bench_report.py [--repeat N]
 
 Measures (1) the command as a user runs it, in a fresh process (imports, numba cache loads,
 every stage, writing PNG/SVG/CSV/JSON/HTML), wall and CPU (user + system, as ``/usr/bin/time
--v`` gives them), median of ``--repeat`` runs after one warm-up run (the warm-up compiles the
-numba kernels if their cache is cold: a fresh clone, or an edited kernel file); (2) the time of
-each stage, from the stage records; (3) import, pipeline and writing times in this process.
+-v`` gives them, the flare-law comparison's two worker processes included), median of
+``--repeat`` runs after one warm-up run (the warm-up compiles the numba kernels if their cache is
+cold: a fresh clone, or an edited kernel file); (2) the time of each stage, from the stage
+records, and the flare-law comparison's own wall time (it runs beside the stages before it);
+(3) import, pipeline and writing times in this process.
 Target: under 20 s wall on 2 cores. With other processes on the machine, wall time exceeds
 CPU time; the load average is printed beside the figures.
 """
@@ -80,6 +82,11 @@ def main() -> None:
     print("\nstage times of the last run:")
     for s in summary["stages"]:
         print(f"  {s['name']:<14} {s['status']:<8} {s['seconds']:7.2f} s  {s['summary']}")
+    laws = summary.get("flare_laws")
+    if laws and laws.get("judged"):
+        print(f"  flare_laws comparison: {laws['n_flights']} flares in {laws['workers']} "
+              f"process(es), {laws['wall_s']:.2f} s from its start (it starts before the first "
+              "stage and overlaps them; the stage time above is the wait at its turn)")
     print(f"  figures: {len(summary['figures'])}, tables: {len(summary['tables'])}")
     with tempfile.TemporaryDirectory() as tmp:
         parts = run_in_process(Path(tmp))

@@ -153,7 +153,7 @@ class PendingComparison:
             self._pool = forked_pool(workers, laws=built, cases=cases)
             try:
                 self._pending = self._pool.map(_comparison_task, keys,
-                                               chunksize=max(1, len(keys) // (8 * workers)))
+                                               chunksize=max(1, len(keys) // (32 * workers)))
             except BaseException:
                 self.cancel()
                 raise
