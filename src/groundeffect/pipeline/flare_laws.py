@@ -60,14 +60,15 @@ def comparison_workers() -> int:
     return 2 if cores >= 2 and "fork" in multiprocessing.get_all_start_methods() else 1
 
 
-def _table(inputs: ReportInputs, done: Mapping[str, StageOutput]):
-    """The derivative table the flare runs on (the one the dynamics stages use), or None
-    while no stage has made it yet."""
+def _table(inputs: ReportInputs, done: Mapping[str, StageOutput], *, at_turn: bool):
+    """The derivative table the flare runs on: the one the dynamics stages use (the file's,
+    else the derivatives stage's); at the stage's turn without either, the craft stage's
+    (a craft's report without the paper's stages). None while no stage has made it."""
     if inputs.aircraft.derivatives is not None:
         return inputs.aircraft.derivatives
     if "derivatives" in done:
         return done["derivatives"].data
-    if "craft" in done:
+    if at_turn and "craft" in done:
         return done["craft"].data.craft.table
     return None
 
@@ -102,13 +103,13 @@ def start_flare_laws(inputs: ReportInputs, done: Mapping[str, StageOutput]
                      ) -> Optional[_Started]:
     """Start the comparison in :func:`comparison_workers` processes once the table is known
     (None before)."""
-    table = _table(inputs, done)
+    table = _table(inputs, done, at_turn=False)
     return None if table is None else _Started(inputs, table, comparison_workers())
 
 
 def stage_flare_laws(inputs: ReportInputs, done: Mapping[str, StageOutput]) -> StageOutput:
     """The comparison in one go (module docstring)."""
-    table = _table(inputs, done)
+    table = _table(inputs, done, at_turn=True)
     if table is None:
         return _not_judged("no derivative table in this run (the derivatives or craft stage "
                            "makes it)")
@@ -170,35 +171,30 @@ def _output(inputs: ReportInputs, rows, *, table, workers: int, n_flights: int,
              "touchdown point [m], max_root_real_per_s over 60 heights from touchdown to the "
              "highest entry; the tuned gains are those tuned on the paper's aircraft "
              "(docs/flare_laws.md)")
-    best = min(summaries, key=lambda s: (s["worst_sink_rate_error_m_s"] / 0.2) ** 2
-               + (s["worst_distance_error_m"] / 30.0) ** 2)
+    best = min(summaries, key=lambda s: (s["worst_sink_rate_error_m_s"]
+                                         / C.FLARE_SINK_TOL_M_S) ** 2
+               + (s["worst_distance_error_m"] / C.FLARE_DISTANCE_TOL_M) ** 2)
     summary = (f"{len(rows)} laws, {n_flights} flares ({workers} process"
                f"{'es' if workers > 1 else ''}, {wall_s:.1f} s from its start); best "
                f"{best['label']}: worst |dV_S| {best['worst_sink_rate_error_m_s']:.3f} m/s, "
                f"|dx| {best['worst_distance_error_m']:.1f} m, max Re(root) "
                f"{best['max_root_real_per_s']:.3f} 1/s")
     checks = C.verdicts(claims, CLAIM_KEYS)
-    figures = (
-        FigureOutput(key="flare_laws_paths", paper_figure=None,
-                     title="Flare laws with ground effect, 3 deg glide, against the ideal",
-                     figure=plot_flare_law_paths(rows),
-                     shows="Height vs distance, vertical speed and pitch attitude vs time of "
-                           "each law's 3 deg flare with ground effect, and the ideal flare.",
-                     checks=checks),
-        FigureOutput(key="flare_laws_touchdown", paper_figure=None,
-                     title="Flare laws: touchdown sink rate and point vs glide angle",
-                     figure=plot_touchdown_vs_glide(rows),
-                     shows="Touchdown sink rate (with ground effect solid, without dashed, law "
-                           "designed with it) and touchdown-point error vs glide angle, with "
-                           "the +-0.2 m/s and +-30 m bands.",
-                     checks=checks),
-        FigureOutput(key="flare_laws_roots", paper_figure=None,
-                     title="Flare laws: closed-loop roots vs height",
-                     figure=plot_roots_vs_height(rows),
-                     shows="The largest real part of each law's closed-loop roots vs height "
-                           "from touchdown to the highest entry, and the roots in the s-plane.",
-                     checks=checks),
+    drawn = (
+        ("flare_laws_paths", "Flare laws with ground effect, 3 deg glide, against the ideal",
+         plot_flare_law_paths, "Height vs distance, vertical speed and pitch attitude vs time "
+         "of each law's 3 deg flare with ground effect, and the ideal flare."),
+        ("flare_laws_touchdown", "Flare laws: touchdown sink rate and point vs glide angle",
+         plot_touchdown_vs_glide, "Touchdown sink rate (with ground effect solid, without "
+         "dashed, law designed with it) and touchdown-point error vs glide angle, with the "
+         "+-0.2 m/s and +-30 m bands."),
+        ("flare_laws_roots", "Flare laws: closed-loop roots vs height", plot_roots_vs_height,
+         "The largest real part of each law's closed-loop roots vs height from touchdown to "
+         "the highest entry, and the roots in the s-plane."),
     )
+    figures = tuple(FigureOutput(key=key, paper_figure=None, title=title, figure=plot(rows),
+                                 shows=shows, checks=checks)
+                    for key, title, plot, shows in drawn)
     return StageOutput(data=data, summary=summary, figures=figures, tables=(table_out,),
                        claims=claims)
 
