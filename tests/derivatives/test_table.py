@@ -92,3 +92,17 @@ def test_from_sets_round_trip(paper_aircraft):
     t2 = DerivativeTable.from_sets(t.sets(), method=t.method)
     for n in DERIVATIVE_NAMES:
         np.testing.assert_array_equal(t2.columns[n], t.columns[n])
+
+
+def test_a_table_pickles_without_its_interpolant_cache_and_interpolates_the_same(
+        paper_aircraft):
+    """Results that hold a table (a flare's inputs) cross process boundaries (the flare-law
+    comparison's pool): the cache of closures is dropped and rebuilt, the values are equal."""
+    import pickle
+
+    table = paper_aircraft.derivatives
+    before = table.value("Cm_z", 0.73)                   # fills the cache
+    copy = pickle.loads(pickle.dumps(table))
+    assert copy.value("Cm_z", 0.73) == before
+    assert all(np.array_equal(copy.columns[k], table.columns[k], equal_nan=True)
+               for k in table.columns)

@@ -186,6 +186,11 @@ class DerivativeTable:
             raise InputError(f"unknown derivative {name!r}; known: "
                              f"{', '.join(DERIVATIVE_NAMES + TRIM_NAMES + ('HS',))}") from None
 
+    def __getstate__(self) -> dict:
+        """Pickled without the interpolant cache (its closures do not pickle; it is rebuilt on
+        first use), so that results holding a table cross process boundaries."""
+        return {**self.__dict__, "_interpolants": {}}
+
     def _interpolant(self, name: str):
         cached = self._interpolants.get(name)
         if cached is not None:

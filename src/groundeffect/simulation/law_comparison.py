@@ -112,11 +112,24 @@ def _same_law(a: FlareControlLaw, b: FlareControlLaw) -> bool:
         return False
 
 
-def _comparison_task(key) -> FlareMetrics:
-    """A pool task: the flare of law ``key[0]`` on case ``key[1]`` from condition ``key[2]``."""
-    state = worker_state()
-    law_key, case_key, condition = key
-    return judge_condition(state["laws"][law_key], state["cases"][case_key], condition)
+def _run_task(state: dict, task):
+    """One piece of a comparison: ("flight", law, case, condition) -> FlareMetrics, ("kept",
+    law, case, condition) -> the FlareResult, ("roots", law) -> closed-loop roots vs height;
+    laws and cases by key from ``state``."""
+    kind, law_key, *rest = task
+    law = state["laws"][law_key]
+    if kind == "roots":
+        ge = state["cases"]["ge"]
+        return closed_loop_roots_vs_height(law, ge.model, ge.parameters, state["z"])
+    case_key, condition = rest
+    if kind == "kept":
+        return simulate_condition(law, state["cases"][case_key], condition)
+    return judge_condition(law, state["cases"][case_key], condition)
+
+
+def _comparison_task(task):
+    """A pool task (:func:`_run_task` on the pool's state)."""
+    return _run_task(worker_state(), task)
 
 
 def flare_range_problem(parameters: AircraftParameters, table: DerivativeTable, *,
@@ -139,21 +152,19 @@ def flare_range_problem(parameters: AircraftParameters, table: DerivativeTable, 
 
 
 class PendingComparison:
-    """A comparison under way (:func:`start_flare_law_comparison`): its flares fly in a pool of
-    forked processes while the caller does other work; :meth:`result` waits for them and
-    returns the rows, :meth:`cancel` drops them. Serial when made with one worker (then
+    """A comparison under way (:func:`start_flare_law_comparison`): its flares and roots run in
+    a pool of forked processes while the caller does other work; :meth:`result` waits for them
+    and returns the rows, :meth:`cancel` drops them. Serial when made with one worker (then
     :meth:`result` does all the work)."""
 
-    def __init__(self, parameters, ge, plan, built, cases, keys, kept_keys, zs, workers):
-        self._parameters, self._ge, self._plan = parameters, ge, plan
-        self._built, self._cases, self._keys, self._kept_keys = built, cases, keys, kept_keys
-        self._zs = zs
+    def __init__(self, plan, state: dict, tasks: list, workers: int):
+        self._plan, self._state, self._tasks = plan, state, tasks
         self._pool, self._pending, self._rows = None, None, None
-        if workers > 1 and len(keys) > 1:
-            self._pool = forked_pool(workers, laws=built, cases=cases)
+        if workers > 1 and len(tasks) > 1:
+            self._pool = forked_pool(workers, **state)
             try:
-                self._pending = self._pool.map(_comparison_task, keys,
-                                               chunksize=max(1, len(keys) // (32 * workers)))
+                self._pending = self._pool.map(_comparison_task, tasks,
+                                               chunksize=max(1, len(tasks) // (32 * workers)))
             except BaseException:
                 self.cancel()
                 raise
@@ -161,10 +172,10 @@ class PendingComparison:
     @property
     def n_flights(self) -> int:
         """The distinct flares this comparison flies."""
-        return len(self._keys) + len(self._kept_keys)
+        return sum(t[0] != "roots" for t in self._tasks)
 
     def cancel(self) -> None:
-        """Stop the pool (pending flares are dropped); harmless after :meth:`result`."""
+        """Stop the pool (pending work is dropped); harmless after :meth:`result`."""
         if self._pool is not None:
             self._pool.shutdown(wait=True, cancel_futures=True)
             self._pool = None
@@ -173,25 +184,20 @@ class PendingComparison:
         """The rows, one per law (waits for the pool)."""
         if self._rows is not None:
             return self._rows
-        built, cases, ge, p, zs = self._built, self._cases, self._ge, self._parameters, self._zs
         try:
-            # The 3 deg flares with ground effect are kept whole (for the figures) and the
-            # roots computed here, while the pool flies the rest.
-            kept = {key: simulate_condition(built[key[0]], cases["ge"], key[2])
-                    for key in self._kept_keys}
-            roots = {k: closed_loop_roots_vs_height(built[(k, "ge")], ge, p, zs)
-                     for k in range(len(self._plan))}
             if self._pending is not None:
-                done = dict(zip(self._keys, self._pending))
+                done = dict(zip(self._tasks, self._pending))
             else:
-                done = {key: judge_condition(built[key[0]], cases[key[1]], key[2])
-                        for key in self._keys}
+                done = {t: _run_task(self._state, t) for t in self._tasks}
         finally:
             self.cancel()
-        done.update({key: judge_result(r, cases[key[1]], key[2]) for key, r in kept.items()})
+        cases, zs = self._state["cases"], self._state["z"]
+        for t in self._tasks:                   # the kept flares judged as the others
+            if t[0] == "kept":
+                done[("flight",) + t[1:]] = judge_result(done[t], cases[t[2]], t[3])
         rows = []
         for k, (label, name, law, sets) in enumerate(self._plan):
-            three = [x for x in self._kept_keys if x[0] == (k, "ge")]
+            kept = [done[t] for t in self._tasks if t[0] == "kept" and t[1] == (k, "ge")]
             rows.append(LawComparisonRow(
                 label=label, name=name, parameters=dict(law.tunable()),
                 glide=tuple(done[x] for x in sets["glide"]),
@@ -199,7 +205,7 @@ class PendingComparison:
                 no_ge_own=tuple(done[x] for x in sets["no_ge_own"]),
                 validation=tuple(done[x] for x in sets["validation"]),
                 scaled={f: tuple(done[x] for x in v) for f, v in sets["scaled"].items()},
-                z=zs, roots=roots[k], result_3deg=kept[three[0]] if three else None))
+                z=zs, roots=done[("roots", (k, "ge"))], result_3deg=kept[0] if kept else None))
         self._rows = tuple(rows)
         return self._rows
 
@@ -235,20 +241,25 @@ def start_flare_law_comparison(parameters: AircraftParameters, table: Derivative
         built[(k, "ge")] = law
         own_key = (k, "ge") if _same_law(law, own) else (k, "own")
         built.setdefault(own_key, own)
-        sets = {"glide": [((k, "ge"), "ge", c) for c in glides],
-                "no_ge": [((k, "ge"), "free", c) for c in glides],
-                "no_ge_own": [(own_key, "free", c) for c in glides],
-                "validation": [((k, "ge"), "ge", c) for c in validation],
-                "scaled": {f: [((k, "ge"), f"x{f:g}", c) for c in glides] for f in factors}}
+        sets = {"glide": [("flight", (k, "ge"), "ge", c) for c in glides],
+                "no_ge": [("flight", (k, "ge"), "free", c) for c in glides],
+                "no_ge_own": [("flight", own_key, "free", c) for c in glides],
+                "validation": [("flight", (k, "ge"), "ge", c) for c in validation],
+                "scaled": {f: [("flight", (k, "ge"), f"x{f:g}", c) for c in glides]
+                           for f in factors}}
         plan.append((label, name, law, sets))
-    kept_keys = [((k, "ge"), "ge", three[0]) for k in range(len(plan))] if three else []
-    keys = list(dict.fromkeys(
+    # The 3 deg flares with ground effect are kept whole (for the figures); they and the roots
+    # go first, the costliest pieces. Every other distinct flare is flown once.
+    kept = [("kept", (k, "ge"), "ge", three[0]) for k in range(len(plan))] if three else []
+    roots = [("roots", (k, "ge")) for k in range(len(plan))]
+    skip = {("flight",) + t[1:] for t in kept}
+    flights = dict.fromkeys(
         key for *_, sets in plan
         for key in [*sets["glide"], *sets["no_ge"], *sets["no_ge_own"], *sets["validation"],
                     *(x for v in sets["scaled"].values() for x in v)]
-        if key not in kept_keys))
-    return PendingComparison(parameters, ge, plan, built, cases, keys, kept_keys, zs,
-                             int(workers))
+        if key not in skip)
+    return PendingComparison(plan, {"laws": built, "cases": cases, "z": zs},
+                             kept + roots + list(flights), int(workers))
 
 
 def flare_law_comparison(parameters: AircraftParameters, table: DerivativeTable, *,
