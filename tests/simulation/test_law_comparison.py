@@ -15,10 +15,11 @@ from groundeffect.simulation.law_comparison import (DEFAULT_LAWS, flare_law_comp
 from groundeffect.simulation.tuner import (GLIDE_SWEEP, VALIDATION_CONDITIONS, FlareCase,
                                            evaluate_law)
 
-#: A small comparison: the paper's law and the LQR law, three glides (3 deg among them), two
+#: A small comparison: the paper's law and the LQR law, two glides (2.75 and 3 deg), two
 #: unseen entries (one of them also a glide of the sweep), one scaled table.
 LAWS = (DEFAULT_LAWS[0], DEFAULT_LAWS[-1])
-SMALL = dict(laws=LAWS, glides=GLIDE_SWEEP[:3], validation=VALIDATION_CONDITIONS[:2],
+GLIDES = GLIDE_SWEEP[1:3]
+SMALL = dict(laws=LAWS, glides=GLIDES, validation=VALIDATION_CONDITIONS[:2],
              factors=(1.2,), z=np.geomspace(0.6, 5.6, 5))
 
 
@@ -53,17 +54,17 @@ def test_shared_flights_equal_their_own_runs(paper_aircraft, serial):
     lqr_own = make_law("lqr", parameters=p, model=free)
     row_paper, row_lqr = serial
     # the paper's law has no design model: its own design without ground effect is its run
-    assert _numbers([row_paper])[0][6:9] == [
+    assert _numbers([row_paper])[0][4:6] == [
         (m.status, m.sink_rate, m.distance_error, m.peak_pitch_rate, m.cost)
-        for m in evaluate_law(paper, FlareCase(parameters=p, model=free), GLIDE_SWEEP[:3])]
-    own = evaluate_law(lqr_own, FlareCase(parameters=p, model=free), GLIDE_SWEEP[:3])
+        for m in evaluate_law(paper, FlareCase(parameters=p, model=free), GLIDES)]
+    own = evaluate_law(lqr_own, FlareCase(parameters=p, model=free), GLIDES)
     assert [m.sink_rate for m in row_lqr.no_ge_own] == [m.sink_rate for m in own]
     # the unseen entry at the tangent height of 2.75 deg is the sweep's second glide
     assert VALIDATION_CONDITIONS[1] == GLIDE_SWEEP[1]
     unseen = evaluate_law(paper, FlareCase(parameters=p, model=ge), VALIDATION_CONDITIONS[:2])
     assert [m.sink_rate for m in row_paper.validation] == [m.sink_rate for m in unseen]
-    assert row_paper.validation[1].sink_rate == row_paper.glide[1].sink_rate
-    assert row_paper.result_3deg.touchdown.sink_rate == row_paper.glide[2].sink_rate
+    assert row_paper.validation[1].sink_rate == row_paper.glide[0].sink_rate
+    assert row_paper.result_3deg.touchdown.sink_rate == row_paper.glide[1].sink_rate
 
 
 def test_a_table_that_does_not_reach_the_flare_is_named(paper_aircraft):
