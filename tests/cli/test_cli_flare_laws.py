@@ -55,6 +55,7 @@ def test_flare_law_param_changes_the_law(run_cli):
     (("tune-flare", "--max-evaluations", "0"), "--max-evaluations must be between"),
     (("tune-flare", "--workers", "0"), "--workers must be between"),
     (("tune-flare", "--law", "x"), "--law 'x' is unknown"),
+    (("flare-laws", "--workers", "0"), "--workers must be between"),
 ])
 def test_bad_input_one_line_exit_2(run_cli, args, needle):
     code, out, err = run_cli(*args)

@@ -108,6 +108,9 @@ def flare_laws_command(
     out: Annotated[Optional[Path], typer.Option(
         "--out", help="Folder for flare_laws.md (the table) and the figures "
                       "flare_laws_{paths,touchdown,roots}.png/.svg.", show_default=False)] = None,
+    workers: Annotated[int, typer.Option(
+        "--workers", help="Processes that fly the flares (the numbers do not depend on it).")]
+        = 2,
     json: JsonOption = False,
 ) -> None:
     """Compare the flare laws (the paper's at V_R = 0.03, 0.08 and tuned; the tuned scheduled,
@@ -117,10 +120,13 @@ def flare_laws_command(
     from groundeffect.derivatives.sources import derivative_table
     from groundeffect.simulation.law_comparison import flare_law_comparison, summary_of
 
+    if not 1 <= workers <= 64:
+        raise InputError(f"--workers must be between 1 and 64, got {workers}; give e.g. "
+                         "--workers 2")
     out_dir = output_path("--out", out, folder=True)  # before the work
     aircraft = load_config(config)
     table, _ = derivative_table(aircraft, source=source)
-    rows = flare_law_comparison(aircraft.parameters, table)
+    rows = flare_law_comparison(aircraft.parameters, table, workers=workers)
     summaries = [summary_of(r) for r in rows]
     files: list[str] = []
     if out_dir is not None:
