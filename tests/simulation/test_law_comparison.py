@@ -37,9 +37,11 @@ def serial(paper_aircraft):
     return flare_law_comparison(paper_aircraft.parameters, paper_aircraft.derivatives, **SMALL)
 
 
-def test_pool_equals_serial(paper_aircraft, serial):
+@pytest.mark.parametrize("workers", [2, 3])
+def test_pool_equals_serial(paper_aircraft, serial, workers):
+    """workers = 2: one forked process and this one, which steals from the queue's end."""
     pooled = flare_law_comparison(paper_aircraft.parameters, paper_aircraft.derivatives,
-                                  workers=2, **SMALL)
+                                  workers=workers, **SMALL)
     assert _numbers(pooled) == _numbers(serial)          # the same flights, bit for bit
     for a, b in zip(pooled, serial):
         assert np.array_equal(a.roots, b.roots)

@@ -4,10 +4,10 @@ unseen entries and on tables with the height derivatives x0.8 and x1.2, and the 
 vs height (:func:`groundeffect.simulation.law_comparison.flare_law_comparison`); the table, the
 three figures of ``groundeffect flare-laws`` and the claims that answer the question.
 
-The comparison needs only the derivative table, so :func:`start_flare_laws` starts it in a pool
-of forked processes as soon as the table is known (for a configuration with a ``[derivatives]``
-table: before the first stage) and the other stages run meanwhile; :func:`stage_flare_laws` is the
-same work in one go. A configuration whose table does not reach from the touchdown to the
+The comparison needs only the derivative table, so :func:`start_flare_laws` starts it in a
+forked process as soon as the table is known (for a configuration with a ``[derivatives]``
+table: before the first stage) and the other stages run meanwhile; at the stage's turn this
+process flies what is left beside it. :func:`stage_flare_laws` is the same work in one go. A configuration whose table does not reach from the touchdown to the
 highest flare entry gets no comparison, and its claims are not judged, with the reason.
 """
 
@@ -50,7 +50,9 @@ class FlareLawComparison:
 
 
 def comparison_workers() -> int:
-    """Processes for the comparison's flares: 2 where the platform forks and has 2+ cores."""
+    """Processes for the comparison's flares: 2 where the platform forks and has 2+ cores, one
+    forked when the comparison starts (beside the earlier stages, which keep a core of their
+    own) and this one, which joins at the stage's turn."""
     import multiprocessing
 
     try:

@@ -152,19 +152,19 @@ def flare_range_problem(parameters: AircraftParameters, table: DerivativeTable, 
 
 
 class PendingComparison:
-    """A comparison under way (:func:`start_flare_law_comparison`): its flares and roots run in
-    a pool of forked processes while the caller does other work; :meth:`result` waits for them
-    and returns the rows, :meth:`cancel` drops them. Serial when made with one worker (then
-    :meth:`result` does all the work)."""
+    """A comparison under way (:func:`start_flare_law_comparison`): with ``workers`` > 1 its
+    flares and roots run in ``workers - 1`` forked processes while the caller does other work,
+    and :meth:`result` flies the pieces no process has started yet here (taken from the end
+    of the queue), then waits for the rest; :meth:`cancel` drops them. Serial with one worker
+    (then :meth:`result` does all the work)."""
 
     def __init__(self, plan, state: dict, tasks: list, workers: int):
         self._plan, self._state, self._tasks = plan, state, tasks
-        self._pool, self._pending, self._rows = None, None, None
+        self._pool, self._futures, self._rows = None, None, None
         if workers > 1 and len(tasks) > 1:
-            self._pool = forked_pool(workers, **state)
+            self._pool = forked_pool(workers - 1, **state)
             try:
-                self._pending = self._pool.map(_comparison_task, tasks,
-                                               chunksize=max(1, len(tasks) // (32 * workers)))
+                self._futures = [self._pool.submit(_comparison_task, t) for t in tasks]
             except BaseException:
                 self.cancel()
                 raise
@@ -185,8 +185,17 @@ class PendingComparison:
         if self._rows is not None:
             return self._rows
         try:
-            if self._pending is not None:
-                done = dict(zip(self._tasks, self._pending))
+            done = {}
+            if self._futures is not None:
+                # The pool takes tasks from the front; this process steals from the back the
+                # ones it has not started, until the two meet.
+                for t, f in zip(reversed(self._tasks), reversed(self._futures)):
+                    if not f.cancel():
+                        break
+                    done[t] = _run_task(self._state, t)
+                for t, f in zip(self._tasks, self._futures):
+                    if t not in done:
+                        done[t] = f.result()
             else:
                 done = {t: _run_task(self._state, t) for t in self._tasks}
         finally:
@@ -214,8 +223,9 @@ def start_flare_law_comparison(parameters: AircraftParameters, table: Derivative
                                laws=DEFAULT_LAWS, glides=GLIDE_SWEEP,
                                validation=VALIDATION_CONDITIONS, factors=(0.8, 1.2),
                                z=None, workers: int = 1) -> PendingComparison:
-    """Build the laws and start :func:`flare_law_comparison` (same arguments) in ``workers``
-    forked processes; the caller gets the rows from the returned handle's ``result()``."""
+    """Build the laws and start :func:`flare_law_comparison` (same arguments) in ``workers - 1``
+    forked processes; the caller gets the rows from the returned handle's ``result()``, where
+    it joins the work itself."""
     if not isinstance(table, DerivativeTable):
         raise InputError("flare_law_comparison needs a DerivativeTable (aircraft.derivatives or "
                          "derivative_table(aircraft, source=...))")
@@ -269,8 +279,9 @@ def flare_law_comparison(parameters: AircraftParameters, table: DerivativeTable,
     """Judge each law of ``laws`` ((label, name, values) as in :data:`DEFAULT_LAWS`) on the
     aircraft ``parameters`` with derivative ``table`` (module docstring). ``z``: heights of the
     roots (default 60 heights from the touchdown z = 0.6 to 5.6, the highest flare entry of
-    the tuner's conditions). ``workers`` > 1 flies the flares in that many forked processes
-    (:func:`~groundeffect.simulation.tuner.forked_pool`); the numbers do not depend on it.
+    the tuner's conditions). ``workers`` > 1 flies the flares in that many processes, this one
+    and ``workers - 1`` forked ones (:func:`~groundeffect.simulation.tuner.forked_pool`); the
+    numbers do not depend on it.
 
     Each distinct flare is flown once: an entry condition in both the glide sweep and the
     unseen set, and the own-design run of a law that has no design model (it equals the
