@@ -77,3 +77,29 @@ def test_a_table_that_does_not_reach_the_flare_is_named(paper_aircraft):
                                                     table.columns.items()})
     reason = flare_range_problem(p, high)
     assert "touchdown at z = 0.6" in reason and "z = 1 .. 10" in reason
+
+
+def _fail_kept(task):
+    """A pool task whose kept flare cannot come back (module level: it pickles by name)."""
+    import groundeffect.simulation.law_comparison as L
+
+    if task[0] == "kept":
+        raise RuntimeError("cannot pickle this result")
+    return L._run_task(L.worker_state(), task)
+
+
+def test_a_piece_that_fails_in_the_pool_is_flown_here(paper_aircraft, serial, monkeypatch):
+    """A result that cannot come back from the forked process (say a law whose flare does not
+    pickle) is flown in this process instead: the same rows."""
+    import groundeffect.simulation.law_comparison as L
+
+    calls = []
+    run_here = L._run_task
+    monkeypatch.setattr(L, "_comparison_task", _fail_kept)
+    monkeypatch.setattr(L, "_run_task", lambda state, task: calls.append(task[0]) or
+                        run_here(state, task))
+    rows = flare_law_comparison(paper_aircraft.parameters, paper_aircraft.derivatives,
+                                workers=3, **SMALL)
+    assert _numbers(rows) == _numbers(serial)
+    assert rows[1].result_3deg.touchdown == serial[1].result_3deg.touchdown
+    assert calls.count("kept") == len(LAWS)          # flown here after failing there

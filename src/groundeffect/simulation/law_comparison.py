@@ -195,7 +195,10 @@ class PendingComparison:
                     done[t] = _run_task(self._state, t)
                 for t, f in zip(self._tasks, self._futures):
                     if t not in done:
-                        done[t] = f.result()
+                        try:
+                            done[t] = f.result()
+                        except Exception:  # noqa: BLE001 - e.g. a result that does not pickle:
+                            done[t] = _run_task(self._state, t)   # here it returns or raises
             else:
                 done = {t: _run_task(self._state, t) for t in self._tasks}
         finally:
