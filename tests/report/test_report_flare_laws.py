@@ -19,7 +19,8 @@ def test_report_has_the_section_figures_and_table(default_report):
         assert f'id="fig-{key}"' in page
     assert 'id="table-flare_laws"' in page
     stage = next(s for s in summary["stages"] if s["name"] == "flare_laws")
-    assert stage["status"] == "ran" and "6 laws" in stage["summary"]
+    from groundeffect.simulation.law_comparison import DEFAULT_LAWS
+    assert stage["status"] == "ran" and f"{len(DEFAULT_LAWS)} laws" in stage["summary"]
 
 
 def test_report_numbers_are_flare_law_comparisons(default_report, paper_aircraft):

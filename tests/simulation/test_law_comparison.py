@@ -17,7 +17,7 @@ from groundeffect.simulation.tuner import (GLIDE_SWEEP, VALIDATION_CONDITIONS, F
 
 #: A small comparison: the paper's law and the LQR law, two glides (2.75 and 3 deg), two
 #: unseen entries (one of them also a glide of the sweep), one scaled table.
-LAWS = (DEFAULT_LAWS[0], DEFAULT_LAWS[-1])
+LAWS = (DEFAULT_LAWS[0], next(law for law in DEFAULT_LAWS if law[0] == "lqr tuned"))
 GLIDES = GLIDE_SWEEP[1:3]
 SMALL = dict(laws=LAWS, glides=GLIDES, validation=VALIDATION_CONDITIONS[:2],
              factors=(1.2,), z=np.geomspace(0.6, 5.6, 5))
@@ -53,7 +53,7 @@ def test_shared_flights_equal_their_own_runs(paper_aircraft, serial):
     p, table = paper_aircraft.parameters, paper_aircraft.derivatives
     ge, free = build_coefficient_model(table), build_coefficient_model(table, ground_effect=False)
     paper = make_law("paper", parameters=p, model=ge, **LAWS[0][2])
-    lqr_own = make_law("lqr", parameters=p, model=free)
+    lqr_own = make_law("lqr", parameters=p, model=free, **LAWS[1][2])
     row_paper, row_lqr = serial
     # the paper's law has no design model: its own design without ground effect is its run
     assert _numbers([row_paper])[0][4:6] == [
