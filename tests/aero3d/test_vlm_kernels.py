@@ -148,3 +148,29 @@ def test_one_thread_and_two_threads_agree():
     small = K.horseshoe_influence(p, a, b, an, bn, nxt, mirror_y=True, ground=True, core=1e-9)
     assert numba.get_num_threads() == before
     np.testing.assert_array_equal(small, K._influence_parallel(*args))
+
+
+def test_kernel_keeps_the_reference_precision_near_the_lines_and_far_away():
+    """Points 1e-2 .. 1e-6 off a bound line and a chordwise leg (between and beyond their
+    ends), near a free leg, and 100 spans away: the kernel (one division per segment) equals
+    the numpy reference (unit vectors, the textbook form) to 1e-9 of each point's largest
+    entry; both lose digits to cancellation as a point nears a line, neither more than that."""
+    a = np.array([[0.0, 0.2, 1.0], [0.3, 0.2, 0.95], [0.05, 0.7, 1.1], [0.35, 0.7, 1.05]])
+    b = a + np.array([0.02, 0.5, 0.01])
+    nxt = np.array([1, -1, 3, -1])
+    an = np.where((nxt >= 0)[:, None], a[np.maximum(nxt, 0)], a + [0.2, 0.0, -0.03])
+    bn = np.where((nxt >= 0)[:, None], b[np.maximum(nxt, 0)], b + [0.2, 0.0, -0.03])
+    pts = [[100.0, 30.0, -20.0]]
+    for eps in (1e-2, 1e-4, 1e-6):
+        for t in (0.3, 0.5, 1.7, -0.4):
+            pts.append(a[0] + t * (b[0] - a[0]) + eps * np.array([0.3, -0.2, 1.0]))
+            pts.append(a[1] + t * (an[1] - a[1]) + eps * np.array([0.1, 1.0, 0.4]))
+        pts.append(an[1] + eps * np.array([0.0, 1.0, 0.5]) + [3.0, 0.0, 0.0])
+    p = np.array(pts)
+    for mirror_y, ground in ((False, False), (True, True)):
+        got = horseshoe_influence(p, a, b, an, bn, nxt, mirror_y=mirror_y, ground=ground)
+        ref = horseshoe_influence_reference(p, a, b, an, bn, nxt, mirror_y=mirror_y,
+                                            ground=ground)
+        scale = np.abs(ref).max(axis=(1, 2))
+        assert np.all(scale > 0.0)
+        assert np.max(np.abs(got - ref).max(axis=(1, 2)) / scale) < 1e-9

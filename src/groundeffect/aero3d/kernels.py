@@ -38,10 +38,11 @@ __all__ = ["CORE", "segment_influence", "semi_infinite_influence", "horseshoe_in
 CORE = 1e-9
 
 #: Floating-point operations per (point, panel, copy), a square root or division counted as
-#: one: four nodes (13 each: offset, distance, inverse), three segments (41 each: unit
-#: vectors, cross product, |r0|^2, cosine difference, one division, scaling), two masked
-#: semi-infinite legs (12 each) and the accumulation (18). Used by the benchmark's flop count.
-FLOPS_PER_PAIR_COPY = 217
+#: one: four nodes (11 each: offset, distance), three segments (42 each: cross product,
+#: |r0|^2, the two projections r0 . r, one division, scaling), two masked semi-infinite legs
+#: (8 each) and the accumulation (23): 9 divisions or roots in all. Used by the benchmark's
+#: flop count.
+FLOPS_PER_PAIR_COPY = 209
 
 _INV4PI = 1.0 / (4.0 * math.pi)
 
@@ -131,10 +132,11 @@ def horseshoe_influence_reference(points, a, b, a_next, b_next, next_index, *,
 
 
 @njit(cache=True, fastmath=False, inline="always")
-def _seg(r1x, r1y, r1z, n1, u1x, u1y, u1z, r2x, r2y, r2z, n2, u2x, u2y, u2z, cc, core):
-    """Unit segment from the node at r1 (= p - start) to the node at r2, without 1/(4 pi):
-    n = |r|, u = r/|r|; zero inside the core. Written without branches on arrays so that
-    the panel loop of the kernel vectorises."""
+def _seg(r1x, r1y, r1z, n1, r2x, r2y, r2z, n2, cc, core):
+    """Unit segment from the node at r1 (= p - start, n1 = |r1|) to the node at r2, without
+    1/(4 pi): (r1 x r2) r0 . (r1/n1 - r2/n2) / |r1 x r2|^2, r0 = r1 - r2, written over one
+    division, (n2 r0.r1 - n1 r0.r2) / (|r1 x r2|^2 n1 n2); zero inside the core. Without
+    branches on arrays, so that the panel loop of the kernel vectorises."""
     cx = r1y * r2z - r1z * r2y
     cy = r1z * r2x - r1x * r2z
     cz = r1x * r2y - r1y * r2x
@@ -143,7 +145,9 @@ def _seg(r1x, r1y, r1z, n1, u1x, u1y, u1z, r2x, r2y, r2z, n2, u2x, u2y, u2z, cc,
     l2 = r0x * r0x + r0y * r0y + r0z * r0z
     lim = cc * l2
     ok = (c2 > lim) & (n1 > core) & (n2 > core)
-    k = (r0x * (u1x - u2x) + r0y * (u1y - u2y) + r0z * (u1z - u2z)) / (c2 if ok else 1.0)
+    d1 = r0x * r1x + r0y * r1y + r0z * r1z
+    d2 = r0x * r2x + r0y * r2y + r0z * r2z
+    k = (d1 * n2 - d2 * n1) / (c2 * n1 * n2 if ok else 1.0)
     k = k if ok else 0.0
     return k * cx, k * cy, k * cz
 
@@ -175,25 +179,18 @@ def _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, r
             nb = math.sqrt(bx * bx + by * by + bz * bz)
             nc = math.sqrt(cx * cx + cy * cy + cz * cz)
             nd = math.sqrt(dx * dx + dy * dy + dz * dz)
-            ia = 1.0 / max(na, core)
-            ib = 1.0 / max(nb, core)
-            ic = 1.0 / max(nc, core)
-            id_ = 1.0 / max(nd, core)
-            u0, v0, w0 = _seg(ax, ay, az, na, ax * ia, ay * ia, az * ia,
-                              bx, by, bz, nb, bx * ib, by * ib, bz * ib, cc, core)
-            u1, v1, w1 = _seg(ax, ay, az, na, ax * ia, ay * ia, az * ia,
-                              cx, cy, cz, nc, cx * ic, cy * ic, cz * ic, cc, core)
-            u2, v2, w2 = _seg(bx, by, bz, nb, bx * ib, by * ib, bz * ib,
-                              dx, dy, dz, nd, dx * id_, dy * id_, dz * id_, cc, core)
+            u0, v0, w0 = _seg(ax, ay, az, na, bx, by, bz, nb, cc, core)
+            u1, v1, w1 = _seg(ax, ay, az, na, cx, cy, cz, nc, cc, core)
+            u2, v2, w2 = _seg(bx, by, bz, nb, dx, dy, dz, nd, cc, core)
             # semi-infinite legs along +x from the trailing-edge nodes (last panels)
             sd = dy * dy + dz * dz
             okd = (sd > cc) & (nd > core)
             rc2 = rw2 if ssurf[j] != tsurf[i] else 0.0  # the core acts across surfaces only
-            fd = last[j] * (1.0 + dx * id_) / (sd + rc2 if okd else 1.0)
+            fd = last[j] * (nd + dx) / ((sd + rc2) * nd if okd else 1.0)
             fd = fd if okd else 0.0
             sc = cy * cy + cz * cz
             okc = (sc > cc) & (nc > core)
-            fc = last[j] * (1.0 + cx * ic) / (sc + rc2 if okc else 1.0)
+            fc = last[j] * (nc + cx) / ((sc + rc2) * nc if okc else 1.0)
             fc = fc if okc else 0.0
             vx[j] += sign * u0
             vy[j] += sign * v0
@@ -226,7 +223,7 @@ def _prepare(a, b, an, bn, nxt):
 @njit(cache=True, fastmath=False, parallel=True)
 def _influence_parallel(points, a, b, an, bn, nxt, mirror_y, ground, core, rw2, tsurf, ssurf):
     A, B, AN, BN, last = _prepare(a, b, an, bn, nxt)
-    out = np.zeros((points.shape[0], a.shape[0], 3))
+    out = np.empty((points.shape[0], a.shape[0], 3))  # every entry is written
     for i in prange(points.shape[0]):
         _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, rw2, tsurf,
                        ssurf, out)
