@@ -35,6 +35,8 @@ def main(argv=None) -> int:
     print(f"python -c pass: median {base['wall_s']:.3f} s wall, {base['cpu_s']:.3f} s CPU")
     worst = 0.0
     for cmd in COMMANDS:
+        # one warm-up run writes the bytecode cache, as a user's first run does
+        whole_process([sys.executable, "-m", "groundeffect", *cmd], repeat=1, env=env)
         r = whole_process([sys.executable, "-m", "groundeffect", *cmd], repeat=args.repeat,
                           env=env)
         worst = max(worst, r["wall_s"])

@@ -194,7 +194,7 @@ def whole_process(repeat: int, with_avl: bool) -> dict:
     env = python_env()
     cmd = [sys.executable, "-m", "groundeffect", "vlm", str(DECK), "--alpha-deg", "4",
            "--json"]
-    run(cmd, repeat=1, env=env)  # compile or load the numba cache once
+    run(cmd, repeat=1, env=env)  # compile or load the numba cache and write the bytecode
     r = run(cmd, repeat=repeat, env=env)
     out = {"command": "groundeffect vlm benchmarks/decks/ar10_4000.avl --alpha-deg 4 --json",
            "wall_s": r["wall_s"], "wall_min_s": r["wall_min_s"], "cpu_s": r["cpu_s"],
@@ -207,11 +207,20 @@ def whole_process(repeat: int, with_avl: bool) -> dict:
                               text=True, env=env, check=True)
         splits.append(json.loads(proc.stdout))
     # the median run by its assembly time
-    split = sorted(splits, key=lambda d: d["marks"][5][1] - d["marks"][4][1])[1]
+    split = sorted(splits, key=lambda d: _phase(d, "assembly"))[1]
     out["split"] = split
     if with_avl:
         out["avl"] = avl_run()
     return out
+
+
+def _phase(split: dict, prefix: str) -> float:
+    """Wall seconds of the phase of ``split`` whose name starts with ``prefix``."""
+    marks = split["marks"]
+    for (_, w0, _), (name, w1, _) in zip(marks, marks[1:]):
+        if name.startswith(prefix):
+            return w1 - w0
+    raise KeyError(prefix)
 
 
 def avl_run() -> dict:
@@ -256,7 +265,8 @@ def print_whole_process(w: dict) -> None:
     if "avl" in w:
         print(f"  AVL 3.40 (optvl) measured now: {w['avl']}")
     print(f"  split of one run (wall since spawn / CPU of the child; peak {per_core:.0f} "
-          f"GFlop/s per core = {how}):")
+          f"GFlop/s per core = {how}; the package's bytecode cache "
+          f"{'read' if sp.get('bytecode_cache') else 'ABSENT: modules compiled from source'}):")
     prev_w, prev_c = 0.0, 0.0
     for name, wall, cpu in sp["marks"]:
         floor = ""

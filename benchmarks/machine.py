@@ -90,6 +90,12 @@ def whole_process(args: list[str], *, repeat: int, env: dict | None = None,
 
 def python_env() -> dict[str, str]:
     """The environment for child interpreters: this one's, with its sys.path first (so a
-    worktree's ``PYTHONPATH=src`` carries over) and the Agg backend."""
+    worktree's ``PYTHONPATH=src`` carries over) and the Agg backend, and without
+    ``PYTHONDONTWRITEBYTECODE``: a user's first run writes the package's bytecode cache
+    (``__pycache__``; ``pip install`` writes it at install time) and every later run reads it,
+    so the benchmarks' warm-up run writes it too. With the variable set and no cache, every
+    run compiles the package's modules from source (0.05 s of a ``groundeffect vlm`` run;
+    docs/performance.md)."""
     path = os.pathsep.join(p for p in sys.path if p)
-    return {**os.environ, "PYTHONPATH": path, "MPLBACKEND": "Agg"}
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    return {**env, "PYTHONPATH": path, "MPLBACKEND": "Agg"}

@@ -1,8 +1,10 @@
 """One ``groundeffect vlm`` solve split into phases, run by ``bench_vlm.py --whole-process`` in
 a fresh interpreter: ``python benchmarks/vlm_phases.py DECK SPAWN_TIME``. It follows the
-command's path (CLI modules, imports, configuration, kernel load, assembly, A = W.n, LU) and
-prints, as JSON, the wall time since SPAWN_TIME (the parent's ``time.time()``) and this
-process's CPU time at the end of each phase. Nothing is imported before the first mark.
+command's path (CLI modules, imports, configuration, kernel load, assembly, A = W.n, LU, the
+rest of the solve) and prints, as JSON, the wall time since SPAWN_TIME (the parent's
+``time.time()``) and this process's CPU time at the end of each phase. Nothing is imported
+before the first mark. The imports are timed in the order the command meets them (scipy.linalg
+before numba: numba's first compiled call imports it anyway, for its BLAS check).
 """
 
 import json
@@ -18,29 +20,33 @@ def main(deck: str, t_spawn: float) -> None:
         marks.append((name, time.time() - t_spawn, time.process_time()))
 
     import groundeffect.cli  # noqa: F401  typer and the command modules
-    mark("start-up: interpreter, typer, CLI modules")
+    mark("start-up: typer, CLI modules")
+    import importlib.util
     import math
 
     import numpy as np
-
+    mark("import numpy")
+    import scipy.linalg  # noqa: F401
+    mark("import scipy.linalg")
+    import numba  # noqa: F401
+    mark("import numba")
     from groundeffect.aero3d import solver as S
     from groundeffect.aero3d import kernels as K
     from groundeffect.config import load_aircraft
-    mark("imports: numpy, scipy.linalg, numba, solver")
+    mark("import the solver and configuration modules")
     aircraft = load_aircraft(Path(deck))
     g = aircraft.geometry
     H = aircraft.raw["avl"]["ground_height_m"]
-    mark("configuration and geometry")
+    mark("configuration and geometry (.avl)")
     one = np.array([[0.0, 0.0, 0.0]])
     K.horseshoe_influence(one + [0, 0, 5.0], one, one + [0, 1.0, 0], one + [1.0, 0, 0],
                           one + [1.0, 1.0, 0], np.array([-1]), mirror_y=True, ground=True)
-    mark("kernel load (numba cache)")
+    mark("kernel load (numba typing context, cache)")
     system = S.assemble_vlm(g, alpha=math.radians(4.0), H=H)
     mark("assembly (lattice, placement, kernel)")
     p, lat = system.placed, system.placed.lattice
     normals = p.normals(system.checked_deflections)
-    onset = S.onset_velocity(p.collocation, p.cg, 0.0, g.c_ref)[None]
-    A = np.einsum("ijk,ik->ij", system.W_col, normals)
+    A = np.matmul(system.W_col, normals[:, :, None])[:, :, 0]  # as solve_circulation does
     mark("A = W . n")
     with S._one_blas_thread():
         S._lu(A)
@@ -48,16 +54,16 @@ def main(deck: str, t_spawn: float) -> None:
     sol = S.solve_assembled(system)
     mark("solve_assembled again (A, LU, forces, Trefftz)")
     n = lat.n_panels
-    pts = np.concatenate([p.collocation, 0.5 * (p.a + p.b)])
+    pts = np.concatenate([p.collocation, lat.force_points(p.a, p.b)])
     t = time.perf_counter()
     K.horseshoe_influence(pts, p.a, p.b, p.a_next, p.b_next, lat.next_index, mirror_y=True,
                           ground=True)
     kernel_s = time.perf_counter() - t
+    pyc = importlib.util.cache_from_source(groundeffect.cli.__file__)
     print(json.dumps({"marks": marks, "unknowns": n, "kernel_s": kernel_s, "CL": sol.CL,
                       "targets": int(system.W_col.shape[0] + system.W_mid.shape[0]
-                                     + system.W_ref.shape[0])}))
-
-
+                                     + system.W_ref.shape[0]),
+                      "bytecode_cache": Path(pyc).is_file()}))
 
 
 if __name__ == "__main__":
