@@ -12,14 +12,7 @@ The front door (docs/api.md), loaded on first use so that ``import groundeffect`
     ge.linear_model(boat).to_state_space(time_unit="s")
 """
 
-from importlib.metadata import PackageNotFoundError, version
-
-try:
-    __version__ = version("groundeffect")
-except PackageNotFoundError:  # running from a source tree without installation
-    __version__ = "0.0.0+unknown"
-
-from groundeffect.errors import (  # noqa: E402
+from groundeffect.errors import (
     ConfigError,
     GeometryError,
     GroundEffectError,
@@ -49,8 +42,23 @@ _LAZY = {
 }
 
 
+def _version() -> str:
+    """The installed distribution's version (importlib.metadata, 0.015 s: looked up only when
+    asked for, e.g. by ``--version``, not by every command)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("groundeffect")
+    except PackageNotFoundError:  # running from a source tree without installation
+        return "0.0.0+unknown"
+
+
 def __getattr__(name: str):
-    """Load a public name of :data:`_LAZY` on first use (PEP 562)."""
+    """Load ``__version__`` or a public name of :data:`_LAZY` on first use (PEP 562)."""
+    if name == "__version__":
+        value = _version()
+        globals()[name] = value
+        return value
     module = _LAZY.get(name)
     if module is None:
         raise AttributeError(f"module 'groundeffect' has no attribute {name!r}")
@@ -62,7 +70,7 @@ def __getattr__(name: str):
 
 
 def __dir__():
-    return sorted(set(globals()) | set(_LAZY))
+    return sorted(set(globals()) | set(_LAZY) | {"__version__"})
 
 
 __all__ = [
