@@ -122,8 +122,8 @@ def solve_circulation(W_col: np.ndarray, normals: np.ndarray, onset: np.ndarray)
     A = np.matmul(W_col, normals[:, :, None])[:, :, 0]  # (W_col . n); 3x faster than einsum
     rhs = -np.einsum("...ik,ik->i...", onset, normals)
     with _one_blas_thread():
-        lu = _lu(A)
-        return scipy.linalg.lu_solve(lu, rhs, check_finite=False)
+        lu = _lu(A)  # of A^T, in A's memory
+        return scipy.linalg.lu_solve(lu, rhs, trans=1, check_finite=False)
 
 
 def _one_blas_thread():
@@ -145,10 +145,12 @@ def _blas_controller():
 
 
 def _lu(A: np.ndarray):
+    """LU factors of A^T, computed in the memory of the C-ordered temporary ``A`` (A^T is then
+    Fortran-ordered, so LAPACK needs no copy); A x = b is ``lu_solve(lu, b, trans=1)``."""
     if not np.all(np.isfinite(A)):
         raise SolverError("vortex-lattice influence matrix holds non-finite values; check the "
                           "geometry for coincident or degenerate panels")
-    lu, piv = scipy.linalg.lu_factor(A, check_finite=False)
+    lu, piv = scipy.linalg.lu_factor(A.T, overwrite_a=True, check_finite=False)
     d = np.abs(np.diag(lu))
     if d.min() <= 1e-12 * max(d.max(), 1e-300):
         raise SolverError("vortex-lattice system is singular (collocation point on a vortex, or "
