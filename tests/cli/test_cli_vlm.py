@@ -162,3 +162,35 @@ def test_rootlocus_runs_end_to_end_on_the_vlm_table(run_cli, tmp_path):
     table = derivative_table(ac, source="vlm")[0]
     z_P = P_unstable_below_z(root_locus_height(table, ac.parameters, n=40))
     assert data["P_unstable_below_z"] == pytest.approx(z_P, rel=1e-9)
+
+
+def test_vlm_pauses_the_collector_only_while_it_runs(run_cli):
+    """The command runs with the cyclic collector paused (docs/performance.md) and leaves it as
+    it found it, also after a refused input."""
+    import gc
+
+    assert gc.isenabled()
+    code, _, err = run_cli("vlm", "--alpha-deg", "2", "--json")
+    assert code == 0, err
+    assert gc.isenabled()
+    code, _, _ = run_cli("vlm", "--alpha-deg", "nan", "--json")
+    assert code == 2 and gc.isenabled()
+    gc.disable()
+    try:
+        code, _, err = run_cli("vlm", "--alpha-deg", "2", "--json")
+        assert code == 0, err
+        assert not gc.isenabled()
+    finally:
+        gc.enable()
+
+
+def test_collector_paused_restores_the_collector_on_errors():
+    import gc
+
+    from groundeffect.cli.common import collector_paused
+
+    with pytest.raises(ValueError):
+        with collector_paused():
+            assert not gc.isenabled()
+            raise ValueError("boom")
+    assert gc.isenabled()

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import json
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any, Optional
@@ -31,6 +33,24 @@ AlphaDegOption = Annotated[
                                      "about the c.g., the freestream stays parallel to the "
                                      "ground."),
 ]
+
+
+@contextlib.contextmanager
+def collector_paused():
+    """Pause Python's cyclic garbage collector for one short command and restore it after.
+
+    Loading numpy, scipy.linalg, numba and numba's typing context creates some 10^5 long-lived
+    objects; the collections they trigger traverse all of them (244 young, 22 middle and two
+    full collections in a 4,000-vortex ``groundeffect vlm``: 0.1 s CPU, docs/performance.md)
+    and find little garbage. Reference counting still frees everything acyclic; for a command
+    that loads its libraries, solves once and exits. Not for long commands (report, sweeps)."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 def emit_json(obj: Any) -> None:

@@ -10,8 +10,8 @@ import typer
 
 from groundeffect.cli import app
 from groundeffect.cli.common import (AlphaDegOption, ConfigOption, GeometryConfigArgument,
-                                     JsonOption, emit_json, load_config, number_flag,
-                                     require_finite_results, resolve_config)
+                                     JsonOption, collector_paused, emit_json, load_config,
+                                     number_flag, require_finite_results, resolve_config)
 from groundeffect.errors import InputError
 from groundeffect.limits import ANGLE_DEG, Q_HAT, Z
 from groundeffect.inputs import excerpt, parse_number
@@ -49,6 +49,11 @@ def vlm_command(
 ) -> None:
     """Vortex-lattice C_L, C_D (= induced, Trefftz plane), C_m about the c.g., in or out of
     ground effect."""
+    with collector_paused():
+        _vlm(config_file, alpha_deg, height, deflection, q_hat, config, json)
+
+
+def _vlm(config_file, alpha_deg, height, deflection, q_hat, config, json) -> None:
     from groundeffect.aero3d import solve_vlm
 
     alpha_deg = number_flag("--alpha-deg", alpha_deg, ANGLE_DEG)
