@@ -3,11 +3,15 @@ against AeroSandbox's VortexLatticeMethod on the same free-air mesh in the same 
 4,000-vortex solve in ground effect as a whole process against AVL 3.40 on the same deck.
 
     python benchmarks/bench_vlm.py [--json] [--quick] [--checks] [--whole-process] [--avl]
+                                   [--against OTHER_CHECKOUT/src]
 
 ``--whole-process`` times ``groundeffect vlm benchmarks/decks/ar10_4000.avl --alpha-deg 4``
 (4,000 vortices, ground at 0.5 c) as fresh processes (median of 5; target < 1.5 s, >= 20x AVL)
 and splits one run into start-up, kernel load, assembly (the kernel alone beside it), LU and
-the rest, each against its flop floor; ``--avl`` also runs AVL 3.40 (``optvl``) on the deck.
+the rest, each against its flop floor; ``--avl`` also runs AVL 3.40 (``optvl``) on the deck;
+``--against SRC`` also times the command from another checkout's ``src`` (e.g. from
+``git archive main src | tar -x -C /tmp/base``), alternating run by run with this tree's, so
+that a before/after comparison sees the same load.
 
 ``--checks`` prints instead the accuracy numbers quoted in docs/vlm_solver.md (the tests in
 tests/aero3d assert them with tolerances).
@@ -223,6 +227,35 @@ def _phase(split: dict, prefix: str) -> float:
     raise KeyError(prefix)
 
 
+def interleaved(other_src: str, repeat: int) -> dict:
+    """``groundeffect vlm`` on the deck from this tree and from ``other_src`` (another checkout's
+    ``src``, e.g. ``git worktree add /tmp/base main``), alternating run by run so that both
+    see the same load: median and min wall and CPU of each."""
+    import statistics
+
+    from machine import load_average, python_env
+    from machine import whole_process as run
+
+    cmd = [sys.executable, "-m", "groundeffect", "vlm", str(DECK), "--alpha-deg", "4",
+           "--json"]
+    here = python_env()
+    there = {**here, "PYTHONPATH": os.pathsep.join([other_src, here["PYTHONPATH"]])}
+    envs = {"this tree": here, other_src: there}
+    for env in envs.values():
+        run(cmd, repeat=1, env=env)  # numba and bytecode caches
+    times = {name: ([], []) for name in envs}
+    load = load_average()
+    for _ in range(repeat):
+        for name, env in envs.items():
+            r = run(cmd, repeat=1, env=env)
+            times[name][0].append(r["wall_s"])
+            times[name][1].append(r["cpu_s"])
+    return {"load_before": load, "load_after": load_average(), "runs": repeat,
+            **{name: {"wall_s": statistics.median(w), "wall_min_s": min(w),
+                      "cpu_s": statistics.median(c), "cpu_min_s": min(c)}
+               for name, (w, c) in times.items()}}
+
+
 def avl_run() -> dict:
     """AVL 3.40 through optvl on DECK, in a child process (optvl needs its bundled libraries
     on LD_LIBRARY_PATH, and its temporary package folder must not be on sys.path)."""
@@ -289,6 +322,9 @@ def main(argv=None) -> int:
     ap.add_argument("--whole-process", action="store_true",
                     help="only the 4,000-vortex deck as fresh processes, with its split")
     ap.add_argument("--avl", action="store_true", help="with --whole-process: run AVL too")
+    ap.add_argument("--against", metavar="SRC",
+                    help="with --whole-process: also time the command from another checkout's "
+                         "src folder, alternating with this one (7 runs each)")
     args = ap.parse_args(argv)
     if args.checks:
         checks()
@@ -297,10 +333,21 @@ def main(argv=None) -> int:
         from machine import describe
 
         w = whole_process(5, args.avl)
+        if args.against:
+            w["interleaved"] = interleaved(args.against, 7)
         if args.json:
             print(json.dumps(w))
         else:
             print_whole_process(w)
+            if args.against:
+                iv = w["interleaved"]
+                print(f"  interleaved, {iv['runs']} runs each (load {iv['load_before']} -> "
+                      f"{iv['load_after']}):")
+                for name in ("this tree", args.against):
+                    r = iv[name]
+                    print(f"    {name}: median {r['wall_s']:.2f} s wall (min "
+                          f"{r['wall_min_s']:.2f}), {r['cpu_s']:.2f} s CPU (min "
+                          f"{r['cpu_min_s']:.2f})")
             print(describe())
         return 0
     wing(2, 2)

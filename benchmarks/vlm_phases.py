@@ -1,10 +1,12 @@
 """One ``groundeffect vlm`` solve split into phases, run by ``bench_vlm.py --whole-process`` in
 a fresh interpreter: ``python benchmarks/vlm_phases.py DECK SPAWN_TIME``. It follows the
 command's path (CLI modules, imports, configuration, kernel load, assembly, A = W.n, LU, the
-rest of the solve; the cyclic collector paused as in the command) and prints, as JSON, the wall time since SPAWN_TIME (the parent's
-``time.time()``) and this process's CPU time at the end of each phase. Nothing is imported
-before the first mark. The imports are timed in the order the command meets them (scipy.linalg
-before numba: numba's first compiled call imports it anyway, for its BLAS check).
+rest of the solve; the cyclic collector paused as in the command) and prints, as JSON, the
+wall time since SPAWN_TIME (the parent's ``time.time()``) and this process's CPU time at the
+end of each phase. Nothing is imported before the first mark. The imports are timed in the
+order the command meets them (scipy.linalg before numba: numba's first compiled call imports
+it anyway, for its BLAS check). ``PYTHONPATH=OTHER/src python benchmarks/vlm_phases.py DECK
+$(date +%s.%N)`` splits another checkout's command the same way.
 """
 
 import json
@@ -20,8 +22,11 @@ def main(deck: str, t_spawn: float) -> None:
         marks.append((name, time.time() - t_spawn, time.process_time()))
 
     import groundeffect.cli  # noqa: F401  typer and the command modules
-    from groundeffect.cli.common import collector_paused
 
+    try:
+        from groundeffect.cli.common import collector_paused
+    except ImportError:  # an older checkout (``--against``, before/after): no pause
+        from contextlib import nullcontext as collector_paused
     mark("start-up: typer, CLI modules")
     with collector_paused():  # as the command runs
         _phases(deck, mark, marks)
