@@ -41,9 +41,10 @@ def collector_paused():
 
     Loading numpy, scipy.linalg, numba and numba's typing context creates some 10^5 long-lived
     objects; the collections they trigger traverse all of them (244 young, 22 middle and two
-    full collections in a 4,000-vortex ``groundeffect vlm``: 0.1 s CPU, docs/performance.md)
-    and find little garbage. Reference counting still frees everything acyclic; for a command
-    that loads its libraries, solves once and exits. Not for long commands (report, sweeps)."""
+    full collections in a 4,000-vortex ``groundeffect vlm``: 0.06-0.08 s CPU,
+    docs/performance.md) and find little garbage. Reference counting still frees everything
+    acyclic, which is enough for a command that loads its libraries, solves once and exits;
+    not for long commands (report, sweeps)."""
     was_enabled = gc.isenabled()
     gc.disable()
     try:
