@@ -42,11 +42,12 @@ __all__ = ["CORE", "segment_influence", "semi_infinite_influence", "horseshoe_in
 CORE = 1e-9
 
 #: Floating-point operations per (point, panel, copy) of the plain kernel, a square root or
-#: division counted as one: four nodes (13 each: offset, distance, inverse), three segments
-#: (41 each: unit vectors, cross product, |r0|^2, cosine difference, one division, scaling),
-#: two masked semi-infinite legs along (ex, 0, ez) (18 each: cross product, its square, the
-#: cosine, one division) and the accumulation (22). Used by the benchmark's flop count.
-FLOPS_PER_PAIR_COPY = 233
+#: division counted as one: four nodes (11 each: offset, distance), three segments (42 each:
+#: cross product, |r0|^2, the two projections r0 . r, one division, scaling), two masked
+#: semi-infinite legs along (ex, 0, ez) (18 each: cross product, its square, the cosine
+#: numerator, one division) and the accumulation (22): 9 divisions or roots in all. Used by
+#: the benchmark's flop count.
+FLOPS_PER_PAIR_COPY = 228
 
 _INV4PI = 1.0 / (4.0 * math.pi)
 
@@ -169,6 +170,51 @@ def _segment_parts(r1x, r1y, r1z, r2x, r2y, r2z):
 
 
 @njit(cache=True, fastmath=False, inline="always")
+def _seg_plain(r1x, r1y, r1z, n1, r2x, r2y, r2z, n2, cc, core):
+    """Unit segment from the node at r1 (= p - start, n1 = |r1|) to the node at r2, without
+    1/(4 pi) and without a core: (r1 x r2) r0 . (r1/n1 - r2/n2) / |r1 x r2|^2, r0 = r1 - r2,
+    written over one division, (n2 r0.r1 - n1 r0.r2) / (|r1 x r2|^2 n1 n2); zero inside the
+    vanishing core. Without branches on arrays, so that the panel loop vectorises."""
+    cx, cy, cz, c2, r0x, r0y, r0z, l2 = _segment_parts(r1x, r1y, r1z, r2x, r2y, r2z)
+    ok = (c2 > cc * l2) & (n1 > core) & (n2 > core)
+    d1 = r0x * r1x + r0y * r1y + r0z * r1z
+    d2 = r0x * r2x + r0y * r2y + r0z * r2z
+    k = (d1 * n2 - d2 * n1) / (c2 * n1 * n2 if ok else 1.0)
+    k = k if ok else 0.0
+    return k * cx, k * cy, k * cz
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _leg_plain(rx, ry, rz, nr, ex, ez, last, rc2, cc, core):
+    """Semi-infinite leg from a node at r (= p - node, |r| = nr) along (ex, 0, ez), without
+    1/(4 pi): e x r and its factor (1 + cos a1) / (|e x r|^2 + rc2) over one division,
+    last (nr + e . r) / ((|e x r|^2 + rc2) nr); zero off the trailing edge and inside the
+    vanishing core."""
+    cx = -ez * ry
+    cy = ez * rx - ex * rz
+    cz = ex * ry
+    c2 = cx * cx + cy * cy + cz * cz
+    ok = (c2 > cc) & (nr > core)
+    f = last * (nr + ex * rx + ez * rz) / ((c2 + rc2) * nr if ok else 1.0)
+    return cx, cy, cz, f if ok else 0.0
+
+
+@njit(cache=True, fastmath=False, inline="always")
+def _node_offsets(px, py, pz, A, B, AN, BN, j, fy, fz):
+    """Offsets p - node of the four nodes of horseshoe j's copy (fy, fz reflections) and
+    their distances."""
+    ax, ay, az = px - A[0, j], py - fy * A[1, j], pz - fz * A[2, j]
+    bx, by, bz = px - B[0, j], py - fy * B[1, j], pz - fz * B[2, j]
+    cx, cy, cz = px - AN[0, j], py - fy * AN[1, j], pz - fz * AN[2, j]
+    dx, dy, dz = px - BN[0, j], py - fy * BN[1, j], pz - fz * BN[2, j]
+    na = math.sqrt(ax * ax + ay * ay + az * az)
+    nb = math.sqrt(bx * bx + by * by + bz * bz)
+    nc = math.sqrt(cx * cx + cy * cy + cz * cz)
+    nd = math.sqrt(dx * dx + dy * dy + dz * dz)
+    return ax, ay, az, na, bx, by, bz, nb, cx, cy, cz, nc, dx, dy, dz, nd
+
+
+@njit(cache=True, fastmath=False, inline="always")
 def _seg(r1x, r1y, r1z, n1, u1x, u1y, u1z, r2x, r2y, r2z, n2, u2x, u2y, u2z, cc, core):
     """Unit segment from the node at r1 (= p - start) to the node at r2, without 1/(4 pi):
     n = |r|, u = r/|r|; zero inside the core. Written without branches on arrays so that
@@ -252,26 +298,21 @@ def _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, r
 def _copy_plain(i, px, py, pz, A, B, AN, BN, last, core, rw2, tsurf, ssurf, ex, ez, fy, fz,
                 vx, vy, vz, lx, ly, lz):
     """One copy (fy, fz) of every horseshoe at point i, accumulated into v (bound segments)
-    and l (legs)."""
+    and l (legs): one division per segment and per leg."""
     cc = core * core
     sign = fy * fz  # each reflection reverses the sense of circulation
     ezc = fz * ez
     for j in range(A.shape[1]):
         # four nodes: a, b, a_next, b_next
-        (ax, ay, az, na, ia, bx, by, bz, nb, ib, cx, cy, cz, nc, ic,
-         dx, dy, dz, nd, id_) = _nodes(px, py, pz, A, B, AN, BN, j, fy, fz, core)
-        u0, v0, w0 = _seg(ax, ay, az, na, ax * ia, ay * ia, az * ia,
-                          bx, by, bz, nb, bx * ib, by * ib, bz * ib, cc, core)
-        u1, v1, w1 = _seg(ax, ay, az, na, ax * ia, ay * ia, az * ia,
-                          cx, cy, cz, nc, cx * ic, cy * ic, cz * ic, cc, core)
-        u2, v2, w2 = _seg(bx, by, bz, nb, bx * ib, by * ib, bz * ib,
-                          dx, dy, dz, nd, dx * id_, dy * id_, dz * id_, cc, core)
+        (ax, ay, az, na, bx, by, bz, nb, cx, cy, cz, nc,
+         dx, dy, dz, nd) = _node_offsets(px, py, pz, A, B, AN, BN, j, fy, fz)
+        u0, v0, w0 = _seg_plain(ax, ay, az, na, bx, by, bz, nb, cc, core)
+        u1, v1, w1 = _seg_plain(ax, ay, az, na, cx, cy, cz, nc, cc, core)
+        u2, v2, w2 = _seg_plain(bx, by, bz, nb, dx, dy, dz, nd, cc, core)
         # semi-infinite legs from the trailing-edge nodes (last panels)
         rc2 = rw2 if ssurf[j] != tsurf[i] else 0.0  # the core acts across surfaces only
-        qx, qy, qz, q2, fd = _leg(dx, dy, dz, nd, id_, ex, ezc, last[j], cc, core)
-        fd = fd / (q2 + rc2 if fd != 0.0 else 1.0)
-        sx, sy, sz, s2, fc = _leg(cx, cy, cz, nc, ic, ex, ezc, last[j], cc, core)
-        fc = fc / (s2 + rc2 if fc != 0.0 else 1.0)
+        qx, qy, qz, fd = _leg_plain(dx, dy, dz, nd, ex, ezc, last[j], rc2, cc, core)
+        sx, sy, sz, fc = _leg_plain(cx, cy, cz, nc, ex, ezc, last[j], rc2, cc, core)
         _add(j, sign, u0, v0, w0, u2 - u1 + fd * qx - fc * sx, v2 - v1 + fd * qy - fc * sy,
              w2 - w1 + fd * qz - fc * sz, vx, vy, vz, lx, ly, lz)
 
@@ -351,7 +392,7 @@ def _prepare(a, b, an, bn, nxt):
 def _influence_parallel(points, a, b, an, bn, nxt, mirror_y, ground, core, rw2, tsurf, ssurf,
                         ex, ez, rc4s, cored):
     A, B, AN, BN, last = _prepare(a, b, an, bn, nxt)
-    out = np.zeros((points.shape[0], a.shape[0], 3))
+    out = np.empty((points.shape[0], a.shape[0], 3))  # every entry is written
     for i in prange(points.shape[0]):
         _influence_row(i, points, A, B, AN, BN, last, nxt, mirror_y, ground, core, rw2, tsurf,
                        ssurf, ex, ez, rc4s, cored, out)
