@@ -10,7 +10,7 @@ import pytest
 
 from groundeffect.craft.stage import craft_heights, report_options, report_stages
 from groundeffect.pipeline import STAGES, make_inputs
-from groundeffect.simulation.law_comparison import DEFAULT_LAWS
+from groundeffect.simulation.law_comparison import REPORT_LAWS
 
 ROOT = Path(__file__).resolve().parents[2]
 BOAT = ROOT / "examples" / "wig_boat.toml"
@@ -25,7 +25,7 @@ def test_report_on_own_craft_at_its_heights(run_cli, tmp_path, wig_boat):
     d = json.loads(out)
     assert [s["name"] for s in d["stages"]] == ["craft", "flare_laws"]
     laws = d["flare_laws"]                   # compared on the craft's own table, not judged
-    assert laws["judged"] and len(laws["laws"]) == len(DEFAULT_LAWS)
+    assert laws["judged"] and len(laws["laws"]) == len(REPORT_LAWS)
     assert {c["key"]: c["verdict"] for c in d["claims"]}["flare_law_soft_landing"] == \
         "not judged"
     assert d["craft"]["heights"] == [10.0, 5.0, 2.0, 1.0, 0.5, 0.35]

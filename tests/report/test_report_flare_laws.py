@@ -19,20 +19,20 @@ def test_report_has_the_section_figures_and_table(default_report):
         assert f'id="fig-{key}"' in page
     assert 'id="table-flare_laws"' in page
     stage = next(s for s in summary["stages"] if s["name"] == "flare_laws")
-    from groundeffect.simulation.law_comparison import DEFAULT_LAWS
-    assert stage["status"] == "ran" and f"{len(DEFAULT_LAWS)} laws" in stage["summary"]
+    from groundeffect.simulation.law_comparison import REPORT_LAWS
+    assert stage["status"] == "ran" and f"{len(REPORT_LAWS)} laws" in stage["summary"]
 
 
 def test_report_numbers_are_flare_law_comparisons(default_report, paper_aircraft):
-    from groundeffect.simulation.law_comparison import (DEFAULT_LAWS, flare_law_comparison,
+    from groundeffect.simulation.law_comparison import (REPORT_LAWS, flare_law_comparison,
                                                         summary_of)
 
     folder, summary, _ = default_report
     laws = summary["flare_laws"]["laws"]
-    assert [s["label"] for s in laws] == [label for label, _, _ in DEFAULT_LAWS]
+    assert [s["label"] for s in laws] == [label for label, _, _ in REPORT_LAWS]
     # one law, serial, in this process: a row does not depend on the other laws or the pool
     row, = flare_law_comparison(paper_aircraft.parameters, paper_aircraft.derivatives,
-                                laws=DEFAULT_LAWS[:1])
+                                laws=REPORT_LAWS[:1])
     assert laws[0] == to_jsonable(summary_of(row))
     run = json.loads((folder / "run.json").read_text())
     assert run["flare_laws"] == summary["flare_laws"]

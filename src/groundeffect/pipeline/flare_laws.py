@@ -79,7 +79,7 @@ class _Started:
     """The comparison under way (the pipeline's ``Started``)."""
 
     def __init__(self, inputs: ReportInputs, table, workers: int) -> None:
-        from groundeffect.simulation.law_comparison import (flare_range_problem,
+        from groundeffect.simulation.law_comparison import (REPORT_LAWS, flare_range_problem,
                                                             start_flare_law_comparison)
 
         self._inputs, self._table, self._workers = inputs, table, workers
@@ -87,7 +87,7 @@ class _Started:
         self._problem = flare_range_problem(inputs.aircraft.parameters, table)
         self._pending = (None if self._problem is not None else
                          start_flare_law_comparison(inputs.aircraft.parameters, table,
-                                                    workers=workers))
+                                                    laws=REPORT_LAWS, workers=workers))
 
     def cancel(self) -> None:
         if self._pending is not None:

@@ -47,6 +47,12 @@ DEFAULT_LAWS: tuple[tuple[str, str, dict], ...] = (
                                  "q_scale": 0.224, "u_scale": 0.0511, "I_scale": 0.111}),
 )
 
+#: The laws of the report's comparison: one row per law structure at its plain-tuned values
+#: (:data:`DEFAULT_LAWS` without the "+no GE" retunings, which ``groundeffect flare-laws`` and
+#: docs/flare_laws.md add), so that the report stays within its time budget.
+REPORT_LAWS: tuple[tuple[str, str, dict], ...] = tuple(
+    law for law in DEFAULT_LAWS if not law[0].endswith("+no GE"))
+
 
 @dataclass(frozen=True)
 class LawComparisonRow:
@@ -320,6 +326,6 @@ def paper_law_tracking_limit(parameters: AircraftParameters, table: DerivativeTa
             "steady_height_error_m": accel / V_R if V_R > 0 else math.inf, "roots_per_s": roots}
 
 
-__all__ = ["DEFAULT_LAWS", "LawComparisonRow", "PendingComparison",
+__all__ = ["DEFAULT_LAWS", "REPORT_LAWS", "LawComparisonRow", "PendingComparison",
            "closed_loop_roots_vs_height", "flare_law_comparison", "flare_range_problem",
            "paper_law_tracking_limit", "start_flare_law_comparison", "summary_of"]
