@@ -255,14 +255,8 @@ def _add(j, sign, bx, by, bz, lx_, ly_, lz_, vx, vy, vz, lx, ly, lz):
 def _nodes(px, py, pz, A, B, AN, BN, j, fy, fz, core):
     """Offsets p - node of the four nodes of horseshoe j's copy (fy, fz reflections), their
     distances and inverse distances (at most 1 / core)."""
-    ax, ay, az = px - A[0, j], py - fy * A[1, j], pz - fz * A[2, j]
-    bx, by, bz = px - B[0, j], py - fy * B[1, j], pz - fz * B[2, j]
-    cx, cy, cz = px - AN[0, j], py - fy * AN[1, j], pz - fz * AN[2, j]
-    dx, dy, dz = px - BN[0, j], py - fy * BN[1, j], pz - fz * BN[2, j]
-    na = math.sqrt(ax * ax + ay * ay + az * az)
-    nb = math.sqrt(bx * bx + by * by + bz * bz)
-    nc = math.sqrt(cx * cx + cy * cy + cz * cz)
-    nd = math.sqrt(dx * dx + dy * dy + dz * dz)
+    (ax, ay, az, na, bx, by, bz, nb, cx, cy, cz, nc,
+     dx, dy, dz, nd) = _node_offsets(px, py, pz, A, B, AN, BN, j, fy, fz)
     return (ax, ay, az, na, 1.0 / max(na, core), bx, by, bz, nb, 1.0 / max(nb, core),
             cx, cy, cz, nc, 1.0 / max(nc, core), dx, dy, dz, nd, 1.0 / max(nd, core))
 
