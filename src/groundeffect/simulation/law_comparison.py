@@ -29,11 +29,10 @@ from groundeffect.simulation.tuner import (GLIDE_SWEEP, VALIDATION_CONDITIONS, C
                                            scale_height_derivatives, simulate_condition,
                                            worker_state)
 
-#: The laws compared by default: (label, law name, tunable values). The tuned values are the
-#: outcome of ``groundeffect tune-flare --law NAME`` (docs/flare_laws.md); the paper's law also
-#: at its published gains; "+no GE": tuned with ``--also-no-ground-effect`` (the cost also over
-#: the flights without ground effect).
-DEFAULT_LAWS: tuple[tuple[str, str, dict], ...] = (
+#: The laws of the report's comparison, one row per law structure: (label, law name, tunable
+#: values). The tuned values are the outcome of ``groundeffect tune-flare --law NAME``
+#: (docs/flare_laws.md); the paper's law also at its published gains.
+REPORT_LAWS: tuple[tuple[str, str, dict], ...] = (
     ("paper V_R=0.03", "paper", {"V_R": 0.03, "T_v": 2.0}),
     ("paper V_R=0.08", "paper", {"V_R": 0.08, "T_v": 2.0}),
     ("paper tuned", "paper", {"V_R": 0.0487, "T_v": 1.04}),
@@ -41,17 +40,17 @@ DEFAULT_LAWS: tuple[tuple[str, str, dict], ...] = (
     ("attitude tuned", "attitude", {}),
     ("lqr tuned", "lqr", {}),
     ("lqi tuned", "lqi", {}),
+)
+
+#: The laws ``groundeffect flare-laws`` compares: :data:`REPORT_LAWS` and the "+no GE"
+#: retunings (``tune-flare --also-no-ground-effect``: the cost also over the flights without
+#: ground effect), left out of the report to keep it within its time budget.
+DEFAULT_LAWS: tuple[tuple[str, str, dict], ...] = REPORT_LAWS + (
     ("lqr tuned +no GE", "lqr", {"H_scale": 0.0333, "H_dot_scale": 1.16, "theta_scale": 0.0570,
                                  "q_scale": 0.292, "u_scale": 0.0857}),
     ("lqi tuned +no GE", "lqi", {"H_scale": 0.334, "H_dot_scale": 0.733, "theta_scale": 0.0612,
                                  "q_scale": 0.224, "u_scale": 0.0511, "I_scale": 0.111}),
 )
-
-#: The laws of the report's comparison: one row per law structure at its plain-tuned values
-#: (:data:`DEFAULT_LAWS` without the "+no GE" retunings, which ``groundeffect flare-laws`` and
-#: docs/flare_laws.md add), so that the report stays within its time budget.
-REPORT_LAWS: tuple[tuple[str, str, dict], ...] = tuple(
-    law for law in DEFAULT_LAWS if not law[0].endswith("+no GE"))
 
 
 @dataclass(frozen=True)
